@@ -1,0 +1,111 @@
+import type { RecordedUser } from '../recording/recordingTypes';
+
+/**
+ * Messages between the main thread and the synthesis worker. Every message is `{type, id}`;
+ * `id` pairs a reply with its request (frames reuse the id of the frame they answer).
+ * Big buffers travel in transfer lists; errors always come back as `{type: 'error'}`.
+ *
+ * Main → worker:
+ *   init     the segment database (ArrayBuffer, transferred once) and the initial config
+ *   frame    one sensor frame (the first user of a recording/wire frame)
+ *   config   privacy / K / half-life changes
+ *   dispose  release everything; the worker answers 'disposed' and can then be terminated
+ * Worker → main:
+ *   ready    the database was read; its size
+ *   pose     the synthesized canonical pose for one frame
+ *   error    something failed; `code` is stable (see WorkerErrorCode), `message` says what and what to do
+ */
+
+export interface SynthesisConfig {
+  /** Privacy mode: only head and arm joints are expected; the body is synthesized. */
+  privacy: boolean;
+  /** Number of candidate segments from the k-nearest-neighbour search. */
+  k: number;
+  /** Half-life of the inertialization offset decay, seconds. */
+  halfLife: number;
+}
+
+export const DEFAULT_SYNTHESIS_CONFIG: Readonly<SynthesisConfig> = Object.freeze({ privacy: false, k: 10, halfLife: 0.1 });
+
+export interface InitMessage {
+  type: 'init';
+  id: number;
+  database: ArrayBuffer;
+  config?: Partial<SynthesisConfig>;
+}
+
+export interface FrameMessage {
+  type: 'frame';
+  id: number;
+  /** Sensor timestamp of the frame, ms (recording `t`). */
+  t: number;
+  /** The tracked user, or null when the frame has none. */
+  user: RecordedUser | null;
+  /** performance.now() on the main thread when the frame arrived, for latency measurement. */
+  receivedAt: number;
+  /** Bridge wall-clock send time (Date.now() ms) if the wire message carried it. */
+  sentAt?: number;
+}
+
+export interface ConfigMessage {
+  type: 'config';
+  id: number;
+  config: Partial<SynthesisConfig>;
+}
+
+export interface DisposeMessage {
+  type: 'dispose';
+  id: number;
+}
+
+export type WorkerRequest = InitMessage | FrameMessage | ConfigMessage | DisposeMessage;
+
+export interface ReadyMessage {
+  type: 'ready';
+  id: number;
+  frames: number;
+  segments: number;
+}
+
+/** Where a bone's or joint's value came from, for the overlay (paper figure 3). */
+export const SOURCE_SENSOR = 0;
+export const SOURCE_REPLACED = 1;
+export const SOURCE_NEVER_SENSED = 2;
+
+export interface PoseMessage {
+  type: 'pose';
+  id: number;
+  t: number;
+  receivedAt: number;
+  sentAt?: number;
+  /** [3] canonical root (hips) position, metres. */
+  rootPosition: Float32Array;
+  /** [B×4] canonical local rotations, x,y,z,w (CANONICAL_BONES order). */
+  rotations: Float32Array;
+  /** [B] per bone: SOURCE_SENSOR, SOURCE_REPLACED or SOURCE_NEVER_SENSED. */
+  boneSource: Uint8Array;
+  /** [15×3] the sensor joints as received, mm, sensor space (NaN when null). */
+  sensorPositions: Float32Array;
+  /** [15] per sensor joint: 1 reliable and used, 0 unreliable or missing. */
+  jointReliable: Uint8Array;
+  /** Index of the segment that fills the unreliable bones, or -1. */
+  segment: number;
+  /** Worker time spent on this frame, ms. */
+  workerMs: number;
+}
+
+export type WorkerErrorCode = 'NOT_READY' | 'BAD_MESSAGE' | 'BAD_DATABASE' | 'BAD_FRAME' | 'INTERNAL';
+
+export interface ErrorMessage {
+  type: 'error';
+  id: number;
+  code: WorkerErrorCode;
+  message: string;
+}
+
+export interface DisposedMessage {
+  type: 'disposed';
+  id: number;
+}
+
+export type WorkerReply = ReadyMessage | PoseMessage | ErrorMessage | DisposedMessage;
