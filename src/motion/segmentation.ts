@@ -1,0 +1,88 @@
+/**
+ * Segmentation of stored motion into short segments (method.md, equations 2 and 3).
+ *
+ * Input: body-centred joint positions [frames × J × 3] (metres) of one clip.
+ * Output: half-open frame ranges [start, stop) covering the clip without gaps, in order.
+ *
+ * Equation 2: from the segment start t_s, the pose distance Δg_h = Σ_j |g^j(t_s) − g^j(h)| is
+ * accumulated frame by frame; the first frame h where it exceeds g_threshold closes the segment
+ * [t_s, h) and starts the next one at h. (The paper writes the segment as (t_s, h]; with t_s
+ * reset to h the same frames belong to one segment each, and the clip's first frame is kept.)
+ * The last, unfinished segment of a clip is kept as it is.
+ * Equation 3: a segment of T_threshold frames or more is split at the frame of largest
+ * whole-body speed t_d = argmax_t Σ_j |g^j(t) − g^j(t − 1)|, repeatedly, until every part is
+ * shorter than T_threshold.
+ */
+export interface SegmentationThresholds {
+  /** g_threshold: summed joint distance (metres, over all joints) that closes a segment. */
+  gThreshold: number;
+  /** T_threshold: segments of this many frames or more are split. */
+  tThreshold: number;
+}
+
+/** Defaults chosen by measurement on the shipped database; see docs/segments-format.md. */
+export const DEFAULT_THRESHOLDS: Readonly<SegmentationThresholds> = Object.freeze({ gThreshold: 1.5, tThreshold: 30 });
+
+/** Σ_j |g^j(a) − g^j(b)| for frames a and b of a [frames × J × 3] array (equation 2). */
+export function poseDistance(positions: ArrayLike<number>, joints: number, a: number, b: number): number {
+  let sum = 0;
+  const oa = a * joints * 3;
+  const ob = b * joints * 3;
+  for (let j = 0; j < joints * 3; j += 3) {
+    sum += Math.hypot(positions[oa + j] - positions[ob + j], positions[oa + j + 1] - positions[ob + j + 1], positions[oa + j + 2] - positions[ob + j + 2]);
+  }
+  return sum;
+}
+
+/** Cut points by equation 2: returns [start0, stop0, start1, stop1, ...] half-open ranges. */
+export function segmentByPoseDistance(positions: ArrayLike<number>, frames: number, joints: number, gThreshold: number): number[] {
+  const ranges: number[] = [];
+  let start = 0;
+  for (let h = 1; h < frames; h++) {
+    if (poseDistance(positions, joints, start, h) > gThreshold) {
+      ranges.push(start, h);
+      start = h;
+    }
+  }
+  if (start < frames) ranges.push(start, frames);
+  return ranges;
+}
+
+/**
+ * Frame of largest whole-body speed inside [start, stop) (equation 3), restricted to
+ * start + 1 .. stop − 1 so that both parts of a split are non-empty.
+ */
+export function fastestFrame(positions: ArrayLike<number>, joints: number, start: number, stop: number): number {
+  let best = start + 1;
+  let bestSpeed = -1;
+  for (let t = start + 1; t < stop; t++) {
+    const speed = poseDistance(positions, joints, t, t - 1);
+    if (speed > bestSpeed) {
+      bestSpeed = speed;
+      best = t;
+    }
+  }
+  return best;
+}
+
+/** Splits [start, stop) by equation 3 until every part is shorter than tThreshold; appends to out. */
+export function splitLongSegment(positions: ArrayLike<number>, joints: number, start: number, stop: number, tThreshold: number, out: number[]): void {
+  if (stop - start < tThreshold || stop - start < 2) {
+    out.push(start, stop);
+    return;
+  }
+  const cut = fastestFrame(positions, joints, start, stop);
+  splitLongSegment(positions, joints, start, cut, tThreshold, out);
+  splitLongSegment(positions, joints, cut, stop, tThreshold, out);
+}
+
+/** Equations 2 then 3 over one clip: half-open ranges [start, stop) relative to the clip. */
+export function segmentClip(positions: ArrayLike<number>, frames: number, joints: number, thresholds: SegmentationThresholds): number[] {
+  if (!(thresholds.gThreshold > 0) || !(thresholds.tThreshold >= 2)) {
+    throw new RangeError(`segment thresholds must be g > 0 and T ≥ 2 (got g = ${thresholds.gThreshold}, T = ${thresholds.tThreshold})`);
+  }
+  const coarse = segmentByPoseDistance(positions, frames, joints, thresholds.gThreshold);
+  const ranges: number[] = [];
+  for (let i = 0; i < coarse.length; i += 2) splitLongSegment(positions, joints, coarse[i], coarse[i + 1], thresholds.tThreshold, ranges);
+  return ranges;
+}
