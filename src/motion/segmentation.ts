@@ -11,7 +11,10 @@
  * The last, unfinished segment of a clip is kept as it is.
  * Equation 3: a segment of T_threshold frames or more is split at the frame of largest
  * whole-body speed t_d = argmax_t Σ_j |g^j(t) − g^j(t − 1)|, repeatedly, until every part is
- * shorter than T_threshold.
+ * shorter than T_threshold. The split frame is searched in the interior, leaving at least
+ * minimumSplitPart(T) = max(2, ⌊T/4⌋) frames on each side: taken literally, the rule often cuts
+ * one frame off the end of a slow segment (the fastest frame is where it speeds up), which gives
+ * segments of one frame that carry no motion (measured: median length 1 frame at g = 2 m).
  */
 export interface SegmentationThresholds {
   /** g_threshold: summed joint distance (metres, over all joints) that closes a segment. */
@@ -21,7 +24,7 @@ export interface SegmentationThresholds {
 }
 
 /** Defaults chosen by measurement on the shipped database; see docs/segments-format.md. */
-export const DEFAULT_THRESHOLDS: Readonly<SegmentationThresholds> = Object.freeze({ gThreshold: 1.5, tThreshold: 30 });
+export const DEFAULT_THRESHOLDS: Readonly<SegmentationThresholds> = Object.freeze({ gThreshold: 2, tThreshold: 30 });
 
 /** Σ_j |g^j(a) − g^j(b)| for frames a and b of a [frames × J × 3] array (equation 2). */
 export function poseDistance(positions: ArrayLike<number>, joints: number, a: number, b: number): number {
@@ -48,14 +51,21 @@ export function segmentByPoseDistance(positions: ArrayLike<number>, frames: numb
   return ranges;
 }
 
+/** Shortest part a split by equation 3 may leave, in frames. */
+export function minimumSplitPart(tThreshold: number): number {
+  return Math.max(2, Math.floor(tThreshold / 4));
+}
+
 /**
- * Frame of largest whole-body speed inside [start, stop) (equation 3), restricted to
- * start + 1 .. stop − 1 so that both parts of a split are non-empty.
+ * Frame of largest whole-body speed inside [start, stop) (equation 3), searched over
+ * start + margin .. stop − margin so that both parts of a split have at least `margin` frames.
  */
-export function fastestFrame(positions: ArrayLike<number>, joints: number, start: number, stop: number): number {
-  let best = start + 1;
+export function fastestFrame(positions: ArrayLike<number>, joints: number, start: number, stop: number, margin = 1): number {
+  const first = Math.min(start + margin, stop - 1);
+  const last = Math.max(first, stop - margin);
+  let best = first;
   let bestSpeed = -1;
-  for (let t = start + 1; t < stop; t++) {
+  for (let t = first; t <= last; t++) {
     const speed = poseDistance(positions, joints, t, t - 1);
     if (speed > bestSpeed) {
       bestSpeed = speed;
@@ -71,7 +81,7 @@ export function splitLongSegment(positions: ArrayLike<number>, joints: number, s
     out.push(start, stop);
     return;
   }
-  const cut = fastestFrame(positions, joints, start, stop);
+  const cut = fastestFrame(positions, joints, start, stop, Math.min(minimumSplitPart(tThreshold), Math.floor((stop - start) / 2)));
   splitLongSegment(positions, joints, start, cut, tThreshold, out);
   splitLongSegment(positions, joints, cut, stop, tThreshold, out);
 }
