@@ -1,0 +1,260 @@
+import { Matrix4, Quaternion, Vector3 } from 'three';
+import { BONE_COUNT, BONE_INDEX, REST_END_SITES } from '../skeleton/canonicalSkeleton';
+import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
+import { sensorToCanonicalPosition, mirrorQuaternionZ } from '../skeleton/sensorSpace';
+import type { SensorFrame } from './sensorFrame';
+
+/**
+ * From one sensor frame to canonical bone rotations (pure, no allocation per frame).
+ *
+ * Output (canonical world space: metres, y up, the body faces +z at heading 0):
+ *   jointPositions [15×3]  the sensor joints converted from sensor space
+ *   worldRotations [B×4]   world rotations of the bones the used joints determine
+ *   boneSensed     [B]     1 where worldRotations holds a sensed value
+ *   rootPosition   [3]     the hips joint, when rootSensed
+ *   heading                body heading (radians), from the hips or else the shoulders, when headingSensed
+ *
+ * Swing comes from bone directions. Twist: hips and upper body from their joint triangles;
+ * upper arms from the elbow's bend plane (CMU's elbow hinge bends the forearm forward and 30°
+ * up in the upper arm's frame, measured on the shipped database); thighs from the knee's bend
+ * plane only when it bends the anatomical way (a knee bent backwards stays visible to the
+ * pose-constraint cue); the head from the sensor's head orientation when its confidence ≥ 0.5.
+ * The spine's bend is spread evenly over spine, chest and upperChest.
+ */
+export interface CanonicalObservation {
+  jointPositions: Float32Array;
+  worldRotations: Float32Array;
+  boneSensed: Uint8Array;
+  rootPosition: Float32Array;
+  rootSensed: boolean;
+  heading: number;
+  headingSensed: boolean;
+}
+
+export function createCanonicalObservation(): CanonicalObservation {
+  return {
+    jointPositions: new Float32Array(SENSOR_JOINT_COUNT * 3),
+    worldRotations: new Float32Array(BONE_COUNT * 4),
+    boneSensed: new Uint8Array(BONE_COUNT),
+    rootPosition: new Float32Array(3),
+    rootSensed: false,
+    heading: 0,
+    headingSensed: false,
+  };
+}
+
+/** Direction of the elbow bend in the upper arm's frame, as the angle from +z toward +y (radians). */
+export const ELBOW_BEND_ANGLE = Math.atan2(0.404, 0.7);
+/** Bend (sine of the angle between the bones) under which a limb counts as straight: no twist from its plane. */
+const STRAIGHT_LIMB = 0.17;
+const BENT_LIMB = 0.42;
+/** Height of the hips joint above the hip joints in the rest pose, metres. */
+const HIP_JOINT_DROP = 0.08;
+
+const J = SENSOR_INDEX;
+const B = BONE_INDEX;
+const basis = new Matrix4();
+const xAxis = new Vector3();
+const yAxis = new Vector3();
+const zAxis = new Vector3();
+const a = new Vector3();
+const b = new Vector3();
+const c = new Vector3();
+const restDirection = new Vector3();
+const hipsRotation = new Quaternion();
+const upperRotation = new Quaternion();
+const relative = new Quaternion();
+const step = new Quaternion();
+const swing = new Quaternion();
+const twist = new Quaternion();
+const inverse = new Quaternion();
+const identity = new Quaternion();
+
+function smoothstep(edge0: number, edge1: number, x: number): number {
+  const t = Math.min(1, Math.max(0, (x - edge0) / (edge1 - edge0)));
+  return t * t * (3 - 2 * t);
+}
+
+function joint(out: CanonicalObservation, index: number, target: Vector3): Vector3 {
+  return target.fromArray(out.jointPositions as unknown as number[], index * 3);
+}
+
+/** Orthonormal frame with x along `x` and y as close to `up` as possible → rotation. */
+function frameRotation(x: Vector3, up: Vector3, target: Quaternion): boolean {
+  xAxis.copy(x);
+  if (xAxis.lengthSq() < 1e-8) return false;
+  xAxis.normalize();
+  yAxis.copy(up).addScaledVector(xAxis, -up.dot(xAxis));
+  if (yAxis.lengthSq() < 1e-8) return false;
+  yAxis.normalize();
+  zAxis.crossVectors(xAxis, yAxis);
+  target.setFromRotationMatrix(basis.makeBasis(xAxis, yAxis, zAxis));
+  return true;
+}
+
+function store(out: CanonicalObservation, bone: number, q: Quaternion): void {
+  q.toArray(out.worldRotations as unknown as number[], bone * 4);
+  out.boneSensed[bone] = 1;
+}
+
+/**
+ * World rotation of a limb bone from its direction: swing from the parent's rest direction,
+ * then twist about the bone so the child bone bends in the expected plane. Writes to `target`.
+ */
+function limbRotation(parent: Quaternion, bone: number, direction: Vector3, child: Vector3 | null, axis: 'arm' | 'leg', target: Quaternion): void {
+  restDirection.fromArray(REST_END_SITES as unknown as number[], bone * 3).normalize().applyQuaternion(parent);
+  swing.setFromUnitVectors(restDirection, direction);
+  target.multiplyQuaternions(swing, parent);
+  if (!child) return;
+  // The child's direction in this bone's frame decides the twist.
+  c.copy(child).applyQuaternion(inverse.copy(target).invert());
+  if (axis === 'arm') {
+    const bend = Math.hypot(c.y, c.z);
+    const weight = smoothstep(STRAIGHT_LIMB, BENT_LIMB, bend);
+    if (weight === 0) return;
+    const angle = (ELBOW_BEND_ANGLE - Math.atan2(c.y, c.z)) * weight;
+    twist.setFromAxisAngle(a.set(1, 0, 0), wrapAngle(angle));
+  } else {
+    const bend = Math.hypot(c.x, c.z);
+    // Only a knee that bends backwards (child toward −z) defines the thigh's twist.
+    const chi = Math.atan2(c.x, -c.z);
+    if (Math.abs(chi) > Math.PI / 2) return;
+    const weight = smoothstep(STRAIGHT_LIMB, BENT_LIMB, bend);
+    if (weight === 0) return;
+    twist.setFromAxisAngle(a.set(0, 1, 0), -chi * weight);
+  }
+  target.multiply(twist);
+}
+
+function wrapAngle(angle: number): number {
+  return Math.atan2(Math.sin(angle), Math.cos(angle));
+}
+
+/**
+ * Computes the canonical observation of a sensor frame from the joints with use[j] = 1
+ * (callers pass "present with pc > 0" for the reliability cues, and the reliable joints for
+ * synthesis). Writes into `out`; allocates nothing.
+ */
+export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalObservation): void {
+  out.boneSensed.fill(0);
+  out.rootSensed = false;
+  out.headingSensed = false;
+  for (let j = 0; j < SENSOR_JOINT_COUNT; j++) sensorToCanonicalPosition(frame.positions, j * 3, out.jointPositions, j * 3);
+  const has = (index: number) => use[index] === 1 && frame.confidences[index] > 0;
+
+  // Hips: the hip line gives x; torso (or neck) above the hips' midpoint gives up.
+  let hipsKnown = false;
+  if (has(J.leftHip) && has(J.rightHip) && (has(J.torso) || has(J.neck))) {
+    joint(out, J.leftHip, a).sub(joint(out, J.rightHip, b));
+    const midHip = joint(out, J.leftHip, c).add(joint(out, J.rightHip, b)).multiplyScalar(0.5);
+    const top = joint(out, has(J.torso) ? J.torso : J.neck, b).sub(midHip);
+    if (frameRotation(a, top, hipsRotation)) {
+      hipsKnown = true;
+      store(out, B.hips, hipsRotation);
+      joint(out, J.leftHip, a).add(joint(out, J.rightHip, b)).multiplyScalar(0.5);
+      b.set(0, HIP_JOINT_DROP, 0).applyQuaternion(hipsRotation);
+      a.add(b).toArray(out.rootPosition as unknown as number[]);
+      out.rootSensed = true;
+      out.heading = headingFromX(a.set(1, 0, 0).applyQuaternion(hipsRotation));
+      out.headingSensed = true;
+    }
+  }
+
+  // Upper body: the shoulder line gives x; neck above the torso (or the hips) gives up.
+  let upperKnown = false;
+  if (has(J.leftShoulder) && has(J.rightShoulder)) {
+    joint(out, J.leftShoulder, a).sub(joint(out, J.rightShoulder, b));
+    let upKnown = false;
+    if (has(J.neck) && has(J.torso)) {
+      joint(out, J.neck, b).sub(joint(out, J.torso, c));
+      upKnown = true;
+    } else if (has(J.neck) && hipsKnown) {
+      b.copy(joint(out, J.neck, b)).sub(c.fromArray(out.rootPosition as unknown as number[]));
+      upKnown = true;
+    } else {
+      b.set(0, 1, 0);
+    }
+    if (frameRotation(a, b, upperRotation)) {
+      if (!out.headingSensed) {
+        out.heading = headingFromX(c.set(1, 0, 0).applyQuaternion(upperRotation));
+        out.headingSensed = true;
+      }
+      if (upKnown && hipsKnown) {
+        // Spread hips⁻¹ · upper evenly over the three spine bones.
+        relative.copy(hipsRotation).invert().multiply(upperRotation);
+        step.copy(identity).slerp(relative, 1 / 3);
+        swing.copy(hipsRotation).multiply(step);
+        store(out, B.spine, swing);
+        swing.multiply(step);
+        store(out, B.chest, swing);
+        store(out, B.upperChest, upperRotation);
+      }
+      upperKnown = true;
+    }
+  }
+
+  // Neck and head: the neck bone points at the head; the head turns with its own orientation.
+  if (upperKnown && has(J.neck) && has(J.head)) {
+    joint(out, J.head, a).sub(joint(out, J.neck, b));
+    if (a.lengthSq() > 1e-8) {
+      limbRotation(upperRotation, B.neck, a.normalize(), null, 'arm', swing);
+      store(out, B.neck, swing);
+      if (frame.orientationConfidences[J.head] >= 0.5) {
+        mirrorQuaternionZ(frame.orientations, J.head * 4, out.worldRotations, B.head * 4);
+        out.boneSensed[B.head] = 1;
+      } else {
+        store(out, B.head, swing);
+      }
+    }
+  }
+
+  if (upperKnown) {
+    limb(frame, use, out, upperRotation, B.leftUpperArm, B.leftLowerArm, J.leftShoulder, J.leftElbow, J.leftHand, 'arm');
+    limb(frame, use, out, upperRotation, B.rightUpperArm, B.rightLowerArm, J.rightShoulder, J.rightElbow, J.rightHand, 'arm');
+  }
+  if (hipsKnown) {
+    limb(frame, use, out, hipsRotation, B.leftUpperLeg, B.leftLowerLeg, J.leftHip, J.leftKnee, J.leftFoot, 'leg');
+    limb(frame, use, out, hipsRotation, B.rightUpperLeg, B.rightLowerLeg, J.rightHip, J.rightKnee, J.rightFoot, 'leg');
+  }
+}
+
+const upperDirection = new Vector3();
+const lowerDirection = new Vector3();
+const upperWorld = new Quaternion();
+const lowerWorld = new Quaternion();
+
+function limb(
+  frame: SensorFrame,
+  use: Uint8Array,
+  out: CanonicalObservation,
+  parent: Quaternion,
+  upperBone: number,
+  lowerBone: number,
+  root: number,
+  middle: number,
+  end: number,
+  axis: 'arm' | 'leg',
+): void {
+  const has = (index: number) => use[index] === 1 && frame.confidences[index] > 0;
+  if (!has(root) || !has(middle)) return;
+  joint(out, middle, upperDirection).sub(joint(out, root, a));
+  if (upperDirection.lengthSq() < 1e-8) return;
+  upperDirection.normalize();
+  const endKnown = has(end);
+  if (endKnown) {
+    joint(out, end, lowerDirection).sub(joint(out, middle, a));
+    if (lowerDirection.lengthSq() < 1e-8) return;
+    lowerDirection.normalize();
+  }
+  limbRotation(parent, upperBone, upperDirection, endKnown ? lowerDirection : null, axis, upperWorld);
+  store(out, upperBone, upperWorld);
+  if (endKnown) {
+    limbRotation(upperWorld, lowerBone, lowerDirection, null, axis, lowerWorld);
+    store(out, lowerBone, lowerWorld);
+  }
+}
+
+/** Heading of a body whose left axis is `x` (forward = (−x.z, x.x) on the floor). */
+function headingFromX(x: Vector3): number {
+  return Math.atan2(-x.z, x.x);
+}
