@@ -71,8 +71,10 @@ export function validateHeader(value: unknown, location: RecordingLocation): Rec
 /** Validates one frame line's value. Throws BAD_FIELD or NOT_MONOTONIC. */
 export function validateFrame(value: unknown, location: RecordingLocation, options: FrameValidationOptions = {}): RecordedFrame {
   const prefix = options.fieldPrefix ?? '';
+  // The frame as a whole is named by the prefix without its dot ('frame'), or by nothing.
+  const fieldName = (field: string): string => (field === '' ? prefix.replace(/\.$/, '') : prefix + field);
   const fail = (field: string, reason: string): never => {
-    throw new RecordingError('BAD_FIELD', location, prefix + field, reason);
+    throw new RecordingError('BAD_FIELD', location, fieldName(field), reason);
   };
   if (!isPlainObject(value)) return fail('', 'expected a frame object {"t":...,"frame":...,"users":[...]}');
   if ('format' in value) fail('format', 'a header is only allowed on line 1');
@@ -80,7 +82,7 @@ export function validateFrame(value: unknown, location: RecordingLocation, optio
   const t = value.t;
   if (!isFiniteNumber(t) || t < 0) return fail('t', 'expected a finite number of milliseconds >= 0');
   if (options.previousT !== undefined && t < options.previousT) {
-    throw new RecordingError('NOT_MONOTONIC', location, prefix + 't', `${t} is smaller than the previous frame's t (${options.previousT})`);
+    throw new RecordingError('NOT_MONOTONIC', location, fieldName('t'), `${t} is smaller than the previous frame's t (${options.previousT})`);
   }
   const frame = value.frame;
   if (!Number.isSafeInteger(frame) || (frame as number) < 0) fail('frame', 'expected an integer >= 0');
