@@ -1,0 +1,217 @@
+import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
+import { SENSOR_INDEX } from '../skeleton/sensorJoints';
+
+/**
+ * Online estimate of the tracked person's bone lengths from the reliable sensor joints.
+ *
+ * Each measurement is a distance between two sensor joints divided by the same distance on
+ * the canonical skeleton (REST_OFFSETS plus the sensor sites of sensorMapping.ts), i.e. a
+ * ratio near 1 for a person of canonical size. Left and right limbs are pooled into one
+ * measurement. Per measurement:
+ *   - warm-up: plain mean of the first WARM_UP_SAMPLES plausible ratios (inside
+ *     [MIN_RATIO, MAX_RATIO]; a 40 % error is a tracking failure, not a person);
+ *   - then a slow exponential moving average (EMA_RATE per frame, ≈ 3 s time constant at
+ *     30 fps) that ignores ratios more than OUTLIER_FRACTION away from the estimate;
+ *   - after RESTART_AFTER consecutive rejections the estimate was wrong (e.g. a warm-up on a
+ *     bad pose): the warm-up starts again.
+ * `scale` is the median of the measured ratios; bones nobody measures (toes; the legs and the
+ * pelvis in privacy mode, where hips, knees and feet are never sent) are scaled by it.
+ *
+ * No allocation per update: all state is in preallocated typed arrays.
+ */
+
+/** Kinds of measurement, by index into the state arrays. */
+const MEASUREMENTS = [
+  // name, joint pairs (left and right pooled), bones the ratio scales
+  { name: 'upperArm', pairs: [['leftShoulder', 'leftElbow'], ['rightShoulder', 'rightElbow']], bones: ['leftLowerArm', 'rightLowerArm'] },
+  { name: 'forearm', pairs: [['leftElbow', 'leftHand'], ['rightElbow', 'rightHand']], bones: ['leftHand', 'rightHand'] },
+  { name: 'thigh', pairs: [['leftHip', 'leftKnee'], ['rightHip', 'rightKnee']], bones: ['leftLowerLeg', 'rightLowerLeg'] },
+  { name: 'shin', pairs: [['leftKnee', 'leftFoot'], ['rightKnee', 'rightFoot']], bones: ['leftFoot', 'rightFoot'] },
+  { name: 'hipWidth', pairs: [['leftHip', 'rightHip']], bones: ['leftUpperLeg', 'rightUpperLeg'] },
+  { name: 'shoulderWidth', pairs: [['leftShoulder', 'rightShoulder']], bones: ['leftShoulder', 'rightShoulder', 'leftUpperArm', 'rightUpperArm'] },
+  { name: 'upperTrunk', pairs: [['torso', 'neck']], bones: ['upperChest', 'neck'] },
+  { name: 'lowerTrunk', pairs: [['torso', 'midHip']], bones: ['spine', 'chest'] },
+  { name: 'neckHead', pairs: [['neck', 'head']], bones: ['head'] },
+] as const;
+
+/** Number of kinds of measurement. */
+export const MEASUREMENT_COUNT = MEASUREMENTS.length;
+/** Names of the measurements, in state order (for the overlay and tests). */
+export const MEASUREMENT_NAMES: readonly string[] = MEASUREMENTS.map((m) => m.name);
+
+/** Ratios accepted during the warm-up: a 40 % wrong limb is a tracking error, not a person. */
+export const MIN_RATIO = 0.6;
+export const MAX_RATIO = 1.6;
+/** Samples averaged before the estimate exists. */
+export const WARM_UP_SAMPLES = 15;
+/** EMA weight of one new sample once warmed up (time constant ≈ 1/rate frames). */
+export const EMA_RATE = 0.01;
+/** After the warm-up, a ratio further than this fraction from the estimate is ignored. */
+export const OUTLIER_FRACTION = 0.12;
+/** Consecutive rejected samples after which the warm-up restarts. */
+export const RESTART_AFTER = 90;
+
+/** Pseudo joint index for the midpoint of the two hips. */
+const MID_HIP = -1;
+
+function vectorLength(offsets: ArrayLike<number>, bone: number): number {
+  return Math.hypot(offsets[bone * 3], offsets[bone * 3 + 1], offsets[bone * 3 + 2]);
+}
+
+const O = REST_OFFSETS;
+const BI = BONE_INDEX;
+/** Canonical lengths (m) of each measurement on the rest skeleton, with the sensor sites. */
+const CANONICAL_LENGTH = Float64Array.from([
+  vectorLength(O, BI.leftLowerArm), // shoulder → elbow
+  vectorLength(O, BI.leftHand) + 0.05, // elbow → hand: forearm plus the hand site (sensorMapping)
+  vectorLength(O, BI.leftLowerLeg), // hip → knee
+  vectorLength(O, BI.leftFoot), // knee → foot
+  2 * Math.abs(O[BI.leftUpperLeg * 3]), // hip → hip
+  2 * Math.abs(O[BI.leftShoulder * 3] + O[BI.leftUpperArm * 3]), // shoulder → shoulder
+  vectorLength(O, BI.upperChest) + vectorLength(O, BI.neck), // torso (chest joint) → neck
+  vectorLength(O, BI.spine) + vectorLength(O, BI.chest) + Math.abs(O[BI.leftUpperLeg * 3 + 1]), // torso → mid-hip
+  vectorLength(O, BI.head) + 0.09, // neck → head centre (head site)
+]);
+
+/** Flattened joint pairs: [measurement][pair][2], −2 = unused slot. */
+const PAIR_JOINTS = new Int8Array(MEASUREMENT_COUNT * 4).fill(-2);
+/** Per bone: the measurement that scales it, or −1 (scaled by `scale`). */
+const BONE_MEASUREMENT = new Int8Array(BONE_COUNT).fill(-1);
+MEASUREMENTS.forEach((measurement, m) => {
+  measurement.pairs.forEach((pair, p) => {
+    for (let k = 0; k < 2; k++) {
+      const name = pair[k];
+      PAIR_JOINTS[m * 4 + p * 2 + k] = name === 'midHip' ? MID_HIP : SENSOR_INDEX[name];
+    }
+  });
+  for (const bone of measurement.bones) BONE_MEASUREMENT[BI[bone]] = m;
+});
+
+/** Person's bone offsets and size, estimated online from reliable frames. */
+export class BodyProportions {
+  /** [B×3] REST_OFFSETS scaled to the person, metres. */
+  readonly offsets: Float32Array = new Float32Array(BONE_COUNT * 3);
+  /** Overall size relative to the canonical skeleton (1 = canonical): the median measured ratio. */
+  scale = 1;
+  /** Frames that contributed at least one measurement. */
+  samples = 0;
+  /** [M] current ratio per measurement (valid where `measured` is 1). */
+  readonly ratios: Float64Array = new Float64Array(MEASUREMENT_COUNT);
+  /** [M] 1 once a measurement has finished its warm-up. */
+  readonly measured: Uint8Array = new Uint8Array(MEASUREMENT_COUNT);
+
+  private readonly warmUpSum = new Float64Array(MEASUREMENT_COUNT);
+  private readonly warmUpCount = new Int32Array(MEASUREMENT_COUNT);
+  private readonly rejections = new Int32Array(MEASUREMENT_COUNT);
+  private readonly sortScratch = new Float64Array(MEASUREMENT_COUNT);
+
+  constructor() {
+    this.reset();
+  }
+
+  /** Forgets the person: canonical offsets, scale 1. */
+  reset(): void {
+    this.offsets.set(REST_OFFSETS);
+    this.scale = 1;
+    this.samples = 0;
+    this.ratios.fill(1);
+    this.measured.fill(0);
+    this.warmUpSum.fill(0);
+    this.warmUpCount.fill(0);
+    this.rejections.fill(0);
+  }
+
+  /**
+   * Adds one frame. `jointPositions` [15×3] canonical metres; `reliable` [15] 1 where the joint
+   * can be trusted. Only distances between two reliable joints count.
+   */
+  update(jointPositions: Float32Array, reliable: Uint8Array): void {
+    let contributed = false;
+    let changed = false;
+    for (let m = 0; m < MEASUREMENT_COUNT; m++) {
+      let sum = 0;
+      let count = 0;
+      for (let p = 0; p < 2; p++) {
+        const a = PAIR_JOINTS[m * 4 + p * 2];
+        const b = PAIR_JOINTS[m * 4 + p * 2 + 1];
+        if (a === -2) continue;
+        const length = pairDistance(jointPositions, reliable, a, b);
+        if (length > 0) {
+          sum += length;
+          count++;
+        }
+      }
+      if (count === 0) continue;
+      const ratio = sum / count / CANONICAL_LENGTH[m];
+      if (this.addRatio(m, ratio)) changed = true;
+      contributed = true;
+    }
+    if (contributed) this.samples++;
+    if (changed) this.recompute();
+  }
+
+  /** Feeds one ratio into measurement m; true when its estimate changed. */
+  private addRatio(m: number, ratio: number): boolean {
+    if (this.measured[m] === 0) {
+      if (!(ratio >= MIN_RATIO && ratio <= MAX_RATIO)) return false;
+      this.warmUpSum[m] += ratio;
+      this.warmUpCount[m]++;
+      if (this.warmUpCount[m] < WARM_UP_SAMPLES) return false;
+      this.ratios[m] = this.warmUpSum[m] / this.warmUpCount[m];
+      this.measured[m] = 1;
+      this.rejections[m] = 0;
+      return true;
+    }
+    const estimate = this.ratios[m];
+    if (Math.abs(ratio - estimate) > OUTLIER_FRACTION * estimate) {
+      if (++this.rejections[m] >= RESTART_AFTER) {
+        // Persistently different: the estimate, not the person, is wrong. Measure again.
+        this.measured[m] = 0;
+        this.warmUpSum[m] = 0;
+        this.warmUpCount[m] = 0;
+        this.rejections[m] = 0;
+      }
+      return false;
+    }
+    this.rejections[m] = 0;
+    this.ratios[m] = estimate + EMA_RATE * (ratio - estimate);
+    return true;
+  }
+
+  /** Median ratio → scale; then every bone's offset from its measurement or the scale. */
+  private recompute(): void {
+    let n = 0;
+    for (let m = 0; m < MEASUREMENT_COUNT; m++) if (this.measured[m] === 1) this.sortScratch[n++] = this.ratios[m];
+    if (n > 0) {
+      const values = this.sortScratch.subarray(0, n);
+      values.sort();
+      this.scale = n % 2 === 1 ? values[(n - 1) / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+    }
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const m = BONE_MEASUREMENT[bone];
+      const factor = m >= 0 && this.measured[m] === 1 ? this.ratios[m] : this.scale;
+      for (let axis = 0; axis < 3; axis++) this.offsets[bone * 3 + axis] = REST_OFFSETS[bone * 3 + axis] * factor;
+    }
+  }
+}
+
+/** Distance (m) between two reliable joints (MID_HIP = the hips' midpoint), or 0 when unusable. */
+function pairDistance(positions: Float32Array, reliable: Uint8Array, a: number, b: number): number {
+  let bx: number, by: number, bz: number;
+  if (b === MID_HIP) {
+    const l = SENSOR_INDEX.leftHip;
+    const r = SENSOR_INDEX.rightHip;
+    if (reliable[l] !== 1 || reliable[r] !== 1) return 0;
+    bx = (positions[l * 3] + positions[r * 3]) / 2;
+    by = (positions[l * 3 + 1] + positions[r * 3 + 1]) / 2;
+    bz = (positions[l * 3 + 2] + positions[r * 3 + 2]) / 2;
+  } else {
+    if (reliable[b] !== 1) return 0;
+    bx = positions[b * 3];
+    by = positions[b * 3 + 1];
+    bz = positions[b * 3 + 2];
+  }
+  if (reliable[a] !== 1) return 0;
+  const d = Math.hypot(positions[a * 3] - bx, positions[a * 3 + 1] - by, positions[a * 3 + 2] - bz);
+  return Number.isFinite(d) ? d : 0;
+}
