@@ -67,9 +67,15 @@ export interface SensedBone {
 export const SENSED_BONES: readonly SensedBone[] = Object.freeze([
   // The hips' heading and tilt come from the hip joints and the torso.
   { bone: 'hips', from: 'leftHip', to: 'rightHip' },
-  // The upper body's lean comes from torso → neck; it is spread over spine, chest and upperChest.
+  // The upper body's lean comes from torso → neck (and the shoulder line); it is spread evenly
+  // over spine, chest and upperChest.
+  { bone: 'spine', from: 'torso', to: 'neck' },
   { bone: 'chest', from: 'torso', to: 'neck' },
+  { bone: 'upperChest', from: 'torso', to: 'neck' },
   { bone: 'neck', from: 'neck', to: 'head' },
+  // The clavicles point from the base of the neck to the sensed shoulders.
+  { bone: 'leftShoulder', from: 'neck', to: 'leftShoulder' },
+  { bone: 'rightShoulder', from: 'neck', to: 'rightShoulder' },
   { bone: 'head', from: 'neck', to: 'head' },
   { bone: 'leftUpperArm', from: 'leftShoulder', to: 'leftElbow' },
   { bone: 'leftLowerArm', from: 'leftElbow', to: 'leftHand' },
@@ -81,7 +87,7 @@ export const SENSED_BONES: readonly SensedBone[] = Object.freeze([
   { bone: 'rightLowerLeg', from: 'rightKnee', to: 'rightFoot' },
 ]);
 
-/** Canonical bones the sensor never determines (M_na): spine, upperChest, shoulders, hands, feet, toes. */
+/** Canonical bones the sensor never determines (M_na): hands, feet, toes. */
 export const NEVER_SENSED_BONES: readonly CanonicalBoneName[] = Object.freeze(
   CANONICAL_BONES.filter((bone) => !SENSED_BONES.some((sensed) => sensed.bone === bone)),
 );

@@ -1,5 +1,5 @@
 import { Matrix4, Quaternion, Vector3 } from 'three';
-import { BONE_COUNT, BONE_INDEX, REST_END_SITES } from '../skeleton/canonicalSkeleton';
+import { BONE_COUNT, BONE_INDEX, REST_END_SITES, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { sensorToCanonicalPosition, mirrorQuaternionZ } from '../skeleton/sensorSpace';
 import type { SensorFrame } from './sensorFrame';
@@ -69,6 +69,14 @@ const swing = new Quaternion();
 const twist = new Quaternion();
 const inverse = new Quaternion();
 const identity = new Quaternion();
+
+const leftClavicle = new Quaternion();
+const rightClavicle = new Quaternion();
+
+/** The sensed clavicle's world rotation, or the upper body's when the clavicle is not sensed. */
+function parentOf(out: CanonicalObservation, bone: number, target: Quaternion): Quaternion {
+  return out.boneSensed[bone] ? target.fromArray(out.worldRotations as unknown as number[], bone * 4) : target.copy(upperRotation);
+}
 
 function smoothstep(edge0: number, edge1: number, x: number): number {
   const t = Math.min(1, Math.max(0, (x - edge0) / (edge1 - edge0)));
@@ -208,14 +216,39 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
     }
   }
 
+  if (upperKnown && has(J.neck)) {
+    clavicle(out, B.leftShoulder, J.leftShoulder, has(J.leftShoulder));
+    clavicle(out, B.rightShoulder, J.rightShoulder, has(J.rightShoulder));
+  }
   if (upperKnown) {
-    limb(frame, use, out, upperRotation, B.leftUpperArm, B.leftLowerArm, J.leftShoulder, J.leftElbow, J.leftHand, 'arm');
-    limb(frame, use, out, upperRotation, B.rightUpperArm, B.rightLowerArm, J.rightShoulder, J.rightElbow, J.rightHand, 'arm');
+    limb(frame, use, out, parentOf(out, B.leftShoulder, leftClavicle), B.leftUpperArm, B.leftLowerArm, J.leftShoulder, J.leftElbow, J.leftHand, 'arm');
+    limb(frame, use, out, parentOf(out, B.rightShoulder, rightClavicle), B.rightUpperArm, B.rightLowerArm, J.rightShoulder, J.rightElbow, J.rightHand, 'arm');
   }
   if (hipsKnown) {
     limb(frame, use, out, hipsRotation, B.leftUpperLeg, B.leftLowerLeg, J.leftHip, J.leftKnee, J.leftFoot, 'leg');
     limb(frame, use, out, hipsRotation, B.rightUpperLeg, B.rightLowerLeg, J.rightHip, J.rightKnee, J.rightFoot, 'leg');
   }
+}
+
+const clavicleOrigin = new Vector3();
+const clavicleRotation = new Quaternion();
+
+/**
+ * A clavicle points from its root beside the base of the neck to the sensed shoulder: its root
+ * is the neck joint plus the rest offset (upperChest → shoulder root) − (upperChest → neck),
+ * turned with the upper body. Shrugs and forward rolls of the shoulders come out of this.
+ */
+function clavicle(out: CanonicalObservation, bone: number, shoulder: number, known: boolean): void {
+  if (!known) return;
+  const neck = B.neck;
+  clavicleOrigin
+    .set(REST_OFFSETS[bone * 3] - REST_OFFSETS[neck * 3], REST_OFFSETS[bone * 3 + 1] - REST_OFFSETS[neck * 3 + 1], REST_OFFSETS[bone * 3 + 2] - REST_OFFSETS[neck * 3 + 2])
+    .applyQuaternion(upperRotation)
+    .add(joint(out, J.neck, b));
+  joint(out, shoulder, a).sub(clavicleOrigin);
+  if (a.lengthSq() < 1e-8) return;
+  limbRotation(upperRotation, bone, a.normalize(), null, 'arm', clavicleRotation);
+  store(out, bone, clavicleRotation);
 }
 
 const upperDirection = new Vector3();

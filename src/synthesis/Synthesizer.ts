@@ -1,0 +1,367 @@
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT } from '../skeleton/canonicalSkeleton';
+import { forwardKinematics } from '../skeleton/forwardKinematics';
+import { SENSED_BONES } from '../skeleton/sensorMapping';
+import { SENSOR_INDEX } from '../skeleton/sensorJoints';
+import type { SegmentDatabase } from '../database/SegmentDatabase';
+import { headingOf, removeHeading } from '../math/heading';
+import { multiplyInverseFirstFlat, multiplyInverseSecondFlat, multiplyQuaternionsFlat, quaternionToScaledAxis, scaledAxisToQuaternion } from '../math/quaternionLog';
+import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR, DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from '../worker/messages';
+import type { CanonicalObservation } from './toCanonical';
+import { DatabaseFrames } from './databaseFrames';
+import { SegmentSearch } from './segmentSearch';
+import { ConnectionSearch, type Connection } from './connectionSearch';
+import { decayOffset } from './inertialization';
+import { FootLock } from './footLock';
+
+/** Person proportions as the synthesis needs them (BodyProportions provides them). */
+export interface Proportions {
+  /** [B×3] bone offsets scaled to the person, metres. */
+  readonly offsets: Float32Array;
+  /** Overall size relative to the canonical skeleton. */
+  readonly scale: number;
+}
+
+/** Output frames of history compared by the connection cost (d of equation 4). */
+export const CONNECTION_HISTORY = 5;
+/** Time constant of the floor estimate from the head and shoulders, seconds. */
+const FLOOR_TIME_CONSTANT = 1.0;
+const SENSOR_KEY = -2;
+const ORIGIN: readonly number[] = [0, 0, 0];
+const NO_KEY = -1;
+
+const SENSABLE = Uint8Array.from({ length: BONE_COUNT }, (_, bone) => (SENSED_BONES.some((sensed) => BONE_INDEX[sensed.bone] === bone) ? 1 : 0));
+
+/**
+ * Segment synthesis (method.md §2.4): per frame, the output pose r(t) takes every reliable
+ * sensed bone from the sensor and every other bone from a stored motion segment.
+ *  - A new segment is chosen when the set of reliable bones changes or when the previous frame
+ *    used the last frame of the current segment: k-NN over segment means (SegmentSearch), then
+ *    the frame that connects best with the last d output frames (ConnectionSearch, eq. 4).
+ *  - Otherwise the current segment plays forward, one stored frame per output frame.
+ *  - Every switch of a bone's source (segment → segment, sensor ↔ segment) is inertialized: the
+ *    output keeps its position and velocity and the offset decays with the configured half-life.
+ *  - Root: the sensed hips when reliable; otherwise the body is hung under the sensed neck
+ *    (x, z) with its height from the segment over an estimated floor (privacy mode, and a seated
+ *    user's avatar stands); planted feet of the segment are locked with two-bone IK.
+ * All state is preallocated; step() allocates nothing.
+ */
+export class Synthesizer {
+  /** [B×4] output local rotations (x,y,z,w). */
+  readonly rotations = new Float32Array(BONE_COUNT * 4);
+  /** [3] output hips position, canonical metres. */
+  readonly rootPosition = new Float32Array(3);
+  /** [B] SOURCE_SENSOR / SOURCE_REPLACED / SOURCE_NEVER_SENSED. */
+  readonly boneSource = new Uint8Array(BONE_COUNT);
+  /** [B×3] output joint positions from the last step (with the person's proportions). */
+  readonly positions = new Float32Array(BONE_COUNT * 3);
+  /** The segment filling the unsensed bones (−1 before the first frame). */
+  segment = -1;
+  /** The database frame played this step. */
+  frame = -1;
+  /** Estimated floor height (canonical y, metres). */
+  floorY = 0;
+  /** Segment selections made so far (for tests and stats). */
+  selections = 0;
+
+  private config: SynthesisConfig;
+  private readonly frames: DatabaseFrames;
+  private readonly search: SegmentSearch;
+  private readonly connection: ConnectionSearch;
+  private readonly footLock = new FootLock();
+  private readonly fps: number;
+  private segmentStop = 0;
+  private lastFrame = -1;
+  private lastMask = -1;
+  private steps = 0;
+  private floorKnown = false;
+  private outputHeading = 0;
+
+  private readonly candidates = new Int32Array(64);
+  private readonly distances = new Float64Array(64);
+  private readonly result: Connection = { segment: -1, frame: -1, cost: 0 };
+  private readonly query = new Float32Array(BONE_COUNT * 4);
+  private readonly mask = new Uint8Array(BONE_COUNT);
+  private readonly knnWeights = new Float32Array(BONE_COUNT).fill(1);
+  private readonly connectionWeights = new Float32Array(BONE_COUNT).fill(1);
+  private readonly history = new Float32Array(CONNECTION_HISTORY * BONE_COUNT * 4);
+  private historyCount = 0;
+
+  private readonly databaseLocal = new Float32Array(BONE_COUNT * 4);
+  private readonly target = new Float32Array(BONE_COUNT * 4);
+  private readonly previousTarget = new Float32Array(BONE_COUNT * 4);
+  private readonly previousOutput = new Float32Array(BONE_COUNT * 4);
+  private readonly world = new Float32Array(BONE_COUNT * 4);
+  private readonly sourceKey = new Int32Array(BONE_COUNT).fill(NO_KEY);
+  private readonly offsets = new Float32Array(BONE_COUNT * 3);
+  private readonly offsetVelocities = new Float32Array(BONE_COUNT * 3);
+  private rootKey = NO_KEY;
+  private readonly rootTarget = new Float32Array(3);
+  private readonly previousRootTarget = new Float32Array(3);
+  private readonly previousRoot = new Float32Array(3);
+  private readonly rootOffset = new Float32Array(3);
+  private readonly rootVelocity = new Float32Array(3);
+  private readonly scratch = new Float32Array(8);
+  private readonly databaseRoot = new Float32Array(6);
+
+  constructor(database: SegmentDatabase, config: Partial<SynthesisConfig> = {}) {
+    this.frames = new DatabaseFrames(database);
+    this.search = new SegmentSearch(database);
+    this.connection = new ConnectionSearch(this.frames, CONNECTION_HISTORY);
+    this.fps = database.fps;
+    this.config = { ...DEFAULT_SYNTHESIS_CONFIG };
+    this.configure(config);
+    this.reset();
+  }
+
+  /** Changes K, the half-life or privacy; takes effect on the next step. */
+  configure(config: Partial<SynthesisConfig>): void {
+    const next = { ...this.config, ...config };
+    if (!(Number.isInteger(next.k) && next.k >= 1 && next.k <= this.candidates.length)) throw new RangeError(`K must be a whole number from 1 to ${this.candidates.length} (got ${next.k})`);
+    if (!(next.halfLife > 0 && next.halfLife <= 2)) throw new RangeError(`the half-life must be in (0, 2] seconds (got ${next.halfLife})`);
+    this.config = next;
+  }
+
+  /** Forgets the person and the motion (a new user). */
+  reset(): void {
+    this.segment = -1;
+    this.frame = -1;
+    this.lastFrame = -1;
+    this.lastMask = -1;
+    this.steps = 0;
+    this.historyCount = 0;
+    this.floorKnown = false;
+    this.floorY = 0;
+    this.sourceKey.fill(NO_KEY);
+    this.rootKey = NO_KEY;
+    this.offsets.fill(0);
+    this.offsetVelocities.fill(0);
+    this.rootOffset.fill(0);
+    this.rootVelocity.fill(0);
+    this.footLock.reset();
+    for (let b = 0; b < BONE_COUNT; b++) {
+      this.rotations.set([0, 0, 0, 1], b * 4);
+      this.previousOutput.set([0, 0, 0, 1], b * 4);
+    }
+  }
+
+  /**
+   * One output frame. `observation` must come from toCanonical with only the reliable joints
+   * used (so boneSensed marks the reliable sensed bones); `reliableJoints` [15] is that mask.
+   */
+  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: Proportions, dt: number): void {
+    dt = dt > 0 && dt < 0.5 ? dt : 1 / this.fps;
+    const sensed = observation.boneSensed;
+    let mask = 0;
+    for (let b = 0; b < BONE_COUNT; b++) if (sensed[b]) mask |= 1 << b;
+    if (this.segment < 0 || this.frame >= this.segmentStop || mask !== this.lastMask) this.select(observation);
+    this.lastMask = mask;
+
+    this.frames.local(this.frame, this.databaseLocal);
+    const continuous = this.frame === this.lastFrame + 1;
+    this.targetsAndOutput(observation, continuous, dt);
+    this.place(observation, reliableJoints, proportions, continuous, dt);
+    this.applyFootLock(observation, proportions, dt);
+    this.pushHistory();
+
+    for (let b = 0; b < BONE_COUNT; b++) this.boneSource[b] = sensed[b] ? SOURCE_SENSOR : SENSABLE[b] ? SOURCE_REPLACED : SOURCE_NEVER_SENSED;
+    this.lastFrame = this.frame;
+    this.frame++;
+    this.steps++;
+  }
+
+  /** Chooses the segment and frame to play (k-NN, then equation 4). */
+  private select(observation: CanonicalObservation): void {
+    const sensed = observation.boneSensed;
+    const heading = observation.headingSensed ? observation.heading : this.outputHeading;
+    let bones = 0;
+    for (let b = 0; b < BONE_COUNT; b++) {
+      this.mask[b] = sensed[b];
+      if (sensed[b]) {
+        removeHeading(observation.worldRotations, b * 4, heading, this.query, b * 4);
+        bones++;
+      }
+    }
+    if (bones === 0) {
+      // Nothing reliable: look for segments like the pose we show now.
+      if (this.historyCount > 0) {
+        this.query.set(this.history.subarray(0, BONE_COUNT * 4));
+        this.mask.fill(1);
+      } else {
+        this.query.fill(0);
+        for (let b = 0; b < BONE_COUNT; b++) this.query[b * 4 + 3] = 1;
+        this.mask.fill(1);
+      }
+    }
+    const found = this.search.nearest(this.query, this.mask, this.knnWeights, this.config.k, this.candidates, this.distances);
+    this.connection.best(this.candidates, found, this.history, this.historyCount, this.connectionWeights, this.result);
+    const segment = this.result.segment >= 0 ? this.result.segment : this.candidates[0] ?? 0;
+    const ranges = this.frames.database.segmentRanges;
+    this.segment = segment;
+    this.segmentStop = ranges[segment * 3 + 1];
+    this.frame = this.result.frame >= 0 ? this.result.frame : ranges[segment * 3];
+    this.selections++;
+  }
+
+  /** Per-bone targets (sensor or segment), inertialized at switches, into rotations/world. */
+  private targetsAndOutput(observation: CanonicalObservation, continuous: boolean, dt: number): void {
+    const sensed = observation.boneSensed;
+    const halfLife = this.config.halfLife;
+    const s = this.scratch;
+    const hips = BONE_INDEX.hips;
+    // The segment's hips turn to the user's heading (or keep turning as the segment does).
+    const databaseHeading = headingOf(this.databaseLocal, hips * 4);
+    let wantedHeading = this.outputHeading;
+    if (observation.headingSensed) wantedHeading = observation.heading;
+    else if (continuous && this.lastFrame >= 0) wantedHeading = this.outputHeading + (databaseHeading - this.frames.heading(this.lastFrame));
+    removeHeading(this.databaseLocal, hips * 4, databaseHeading - wantedHeading, this.databaseLocal, hips * 4);
+
+    for (let b = 0; b < BONE_COUNT; b++) {
+      const parent = BONE_PARENT[b];
+      const o = b * 4;
+      const key = sensed[b] ? SENSOR_KEY : this.segment;
+      if (sensed[b]) {
+        if (parent < 0) this.target.set(observation.worldRotations.subarray(o, o + 4), o);
+        else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.target, o);
+      } else {
+        this.target.set(this.databaseLocal.subarray(o, o + 4), o);
+      }
+      const switched = key !== this.sourceKey[b] || (key !== SENSOR_KEY && !continuous);
+      if (switched && this.steps > 0) {
+        // Where the output was going: the last output advanced by its own angular velocity.
+        multiplyInverseSecondFlat(this.rotations, o, this.previousOutput, o, s, 0);
+        quaternionToScaledAxis(s, 0, s, 4);
+        if (this.steps < 2) s[4] = s[5] = s[6] = 0;
+        // Velocity of the new source over the last frame, when it has one.
+        let hasTargetVelocity = false;
+        if (key === SENSOR_KEY && this.sourceKey[b] === SENSOR_KEY) hasTargetVelocity = true;
+        if (key !== SENSOR_KEY && this.frame - 1 >= this.clipStartOf(this.frame)) {
+          this.frames.boneLocal(this.frame - 1, b, this.previousTarget, o);
+          if (b === hips) removeHeading(this.previousTarget, o, databaseHeading - wantedHeading, this.previousTarget, o);
+          hasTargetVelocity = true;
+        }
+        // offset = log((exp(ω_out·dt)·out(t−1)) · target⁻¹)
+        scaledAxisToQuaternion(s, 4, s, 0);
+        multiplyQuaternionsFlat(s, 0, this.rotations, o, s, 0);
+        multiplyInverseSecondFlat(s, 0, this.target, o, s, 0);
+        quaternionToScaledAxis(s, 0, this.offsets, b * 3);
+        const fps = 1 / dt;
+        for (let c = 0; c < 3; c++) this.offsetVelocities[b * 3 + c] = s[4 + c] * fps;
+        if (hasTargetVelocity) {
+          multiplyInverseSecondFlat(this.target, o, this.previousTarget, o, s, 0);
+          quaternionToScaledAxis(s, 0, s, 4);
+          for (let c = 0; c < 3; c++) this.offsetVelocities[b * 3 + c] -= s[4 + c] * fps;
+        }
+      } else if (this.steps > 0) {
+        decayOffset(this.offsets, this.offsetVelocities, b * 3, 3, halfLife, dt);
+      }
+      this.sourceKey[b] = key;
+      this.previousTarget.set(this.target.subarray(o, o + 4), o);
+      this.previousOutput.set(this.rotations.subarray(o, o + 4), o);
+      // Output = exp(offset) · target.
+      scaledAxisToQuaternion(this.offsets, b * 3, s, 0);
+      multiplyQuaternionsFlat(s, 0, this.target, o, this.rotations, o);
+      if (parent < 0) this.world.set(this.rotations.subarray(o, o + 4), o);
+      else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
+    }
+    this.outputHeading = headingOf(this.world, hips * 4);
+  }
+
+  private clipStartOf(frame: number): number {
+    const segment = this.segment;
+    const clip = this.frames.database.segmentRanges[segment * 3 + 2];
+    return frame >= 0 && clip >= 0 ? this.frames.database.clipRanges[clip * 2] : 0;
+  }
+
+  /** Root position: sensed hips, or hung under the sensed neck over the floor; inertialized. */
+  private place(observation: CanonicalObservation, reliable: Uint8Array, proportions: Proportions, continuous: boolean, dt: number): void {
+    const scale = proportions.scale;
+    const root = this.rootTarget;
+    this.frames.root(this.frame, this.databaseRoot, 0);
+    // Pose relative to the root, with the person's proportions.
+    forwardKinematics(this.rotations, ORIGIN, proportions.offsets, this.positions, this.world);
+    const neck = SENSOR_INDEX.neck;
+    const neckBone = BONE_INDEX.neck;
+    let key: number;
+    if (observation.rootSensed && observation.boneSensed[BONE_INDEX.hips]) {
+      root.set(observation.rootPosition);
+      key = SENSOR_KEY;
+      this.observeFloorFromFeet(observation, reliable, proportions);
+    } else if (reliable[neck]) {
+      const np = neck * 3;
+      root[0] = observation.jointPositions[np] - this.positions[neckBone * 3];
+      root[2] = observation.jointPositions[np + 2] - this.positions[neckBone * 3 + 2];
+      // The floor under a standing body: where the segment's neck would be above it.
+      const neckAboveRoot = this.positions[neckBone * 3 + 1];
+      const standingRoot = this.databaseRoot[1] * scale;
+      const floorSeen = observation.jointPositions[np + 1] - neckAboveRoot - standingRoot;
+      if (!this.floorKnown) {
+        this.floorY = floorSeen;
+        this.floorKnown = true;
+      } else {
+        this.floorY += (floorSeen - this.floorY) * (1 - Math.exp(-dt / FLOOR_TIME_CONSTANT));
+      }
+      root[1] = this.floorY + standingRoot;
+      key = SENSOR_KEY - 1;
+    } else {
+      // Nothing to anchor to: keep the last root and let the segment move it.
+      root.set(this.previousRootTarget);
+      if (continuous && this.lastFrame >= 0) {
+        this.frames.root(this.lastFrame, this.databaseRoot, 3);
+        root[0] += (this.databaseRoot[0] - this.databaseRoot[3]) * scale;
+        root[2] += (this.databaseRoot[2] - this.databaseRoot[5]) * scale;
+      }
+      root[1] = this.floorY + this.databaseRoot[1] * scale;
+      key = this.rootKey;
+    }
+    if (key !== this.rootKey && this.steps > 0) {
+      for (let c = 0; c < 3; c++) {
+        const velocity = this.steps > 1 ? (this.rootPosition[c] - this.previousRoot[c]) / dt : 0;
+        const targetVelocity = this.rootKey !== NO_KEY ? (root[c] - this.previousRootTarget[c]) / dt : 0;
+        this.rootOffset[c] = this.rootPosition[c] + velocity * dt - root[c];
+        this.rootVelocity[c] = velocity - targetVelocity;
+      }
+    } else if (this.steps > 0) {
+      decayOffset(this.rootOffset, this.rootVelocity, 0, 3, this.config.halfLife, dt);
+    }
+    this.rootKey = key;
+    this.previousRootTarget.set(root);
+    this.previousRoot.set(this.rootPosition);
+    for (let c = 0; c < 3; c++) this.rootPosition[c] = root[c] + this.rootOffset[c];
+    for (let b = 0; b < BONE_COUNT; b++) for (let c = 0; c < 3; c++) this.positions[b * 3 + c] += this.rootPosition[c];
+  }
+
+  /** With the legs sensed the floor is under the feet. */
+  private observeFloorFromFeet(observation: CanonicalObservation, reliable: Uint8Array, proportions: Proportions): void {
+    const left = SENSOR_INDEX.leftFoot;
+    const right = SENSOR_INDEX.rightFoot;
+    if (!reliable[left] && !reliable[right]) return;
+    let lowest = Infinity;
+    if (reliable[left]) lowest = Math.min(lowest, observation.jointPositions[left * 3 + 1]);
+    if (reliable[right]) lowest = Math.min(lowest, observation.jointPositions[right * 3 + 1]);
+    const ankleHeight = 0.08 * proportions.scale;
+    const seen = lowest - ankleHeight;
+    this.floorY = this.floorKnown ? Math.min(this.floorY + 0.02 * (seen - this.floorY), seen) : seen;
+    this.floorKnown = true;
+  }
+
+  private applyFootLock(observation: CanonicalObservation, proportions: Proportions, dt: number): void {
+    const legsFromSegment = !observation.boneSensed[BONE_INDEX.leftUpperLeg] || !observation.boneSensed[BONE_INDEX.rightUpperLeg];
+    if (!legsFromSegment) {
+      this.footLock.reset();
+      return;
+    }
+    this.footLock.apply(this.frames.contacts(this.frame), observation.boneSensed, this.rotations, this.rootPosition, proportions.offsets, dt, this.positions);
+  }
+
+  /** Body-space output rotations, newest first, for the connection cost. */
+  private pushHistory(): void {
+    const size = BONE_COUNT * 4;
+    this.history.copyWithin(size, 0, (CONNECTION_HISTORY - 1) * size);
+    const world = this.world;
+    world.set(this.rotations.subarray(0, 4), 0);
+    for (let b = 1; b < BONE_COUNT; b++) multiplyQuaternionsFlat(world, BONE_PARENT[b] * 4, this.rotations, b * 4, world, b * 4);
+    const heading = headingOf(this.world, BONE_INDEX.hips * 4);
+    for (let b = 0; b < BONE_COUNT; b++) removeHeading(this.world, b * 4, heading, this.history, b * 4);
+    this.historyCount = Math.min(CONNECTION_HISTORY, this.historyCount + 1);
+  }
+}

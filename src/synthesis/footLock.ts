@@ -1,0 +1,91 @@
+import { Quaternion, Vector3 } from 'three';
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT } from '../skeleton/canonicalSkeleton';
+import { forwardKinematics } from '../skeleton/forwardKinematics';
+import { solveTwoBoneIk } from './twoBoneIk';
+
+/** A locked foot further than this from its lock point is released, metres. */
+export const UNLOCK_RADIUS = 0.25;
+/** Time for a lock to blend in or out, seconds. */
+export const LOCK_BLEND = 0.15;
+
+const LEGS = [
+  { bit: 1, upper: BONE_INDEX.leftUpperLeg, lower: BONE_INDEX.leftLowerLeg, foot: BONE_INDEX.leftFoot },
+  { bit: 2, upper: BONE_INDEX.rightUpperLeg, lower: BONE_INDEX.rightLowerLeg, foot: BONE_INDEX.rightFoot },
+] as const;
+
+const hip = new Vector3();
+const knee = new Vector3();
+const ankle = new Vector3();
+const goal = new Vector3();
+const upperCorrection = new Quaternion();
+const lowerCorrection = new Quaternion();
+const parentWorld = new Quaternion();
+const upperWorld = new Quaternion();
+const lowerWorld = new Quaternion();
+const footWorld = new Quaternion();
+const q = new Quaternion();
+
+/**
+ * Foot contact + lock for legs that come from a segment: while the segment says a foot is
+ * planted, its ankle stays where it was planted (two-bone IK on the leg), so the avatar's feet
+ * do not slide when the body is moved under the sensed head and shoulders. Locks blend in and
+ * out over LOCK_BLEND and release past UNLOCK_RADIUS. The foot keeps its world orientation.
+ */
+export class FootLock {
+  private readonly locked = new Uint8Array(2);
+  private readonly weight = new Float32Array(2);
+  private readonly lockPosition = new Float32Array(6);
+  private readonly world = new Float32Array(BONE_COUNT * 4);
+
+  reset(): void {
+    this.locked.fill(0);
+    this.weight.fill(0);
+  }
+
+  /** True while foot `index` (0 left, 1 right) is locked. */
+  isLocked(index: number): boolean {
+    return this.locked[index] === 1;
+  }
+
+  /**
+   * Adjusts `rotations` (local, [B×4]) in place and recomputes `positions` ([B×3] world,
+   * metres) for the legs whose thigh is not sensed.
+   */
+  apply(contacts: number, sensed: Uint8Array, rotations: Float32Array, rootPosition: Float32Array, offsets: Float32Array, dt: number, positions: Float32Array): void {
+    let changed = false;
+    forwardKinematics(rotations, rootPosition, offsets, positions, this.world);
+    for (let i = 0; i < 2; i++) {
+      const leg = LEGS[i];
+      if (sensed[leg.upper]) {
+        this.locked[i] = 0;
+        this.weight[i] = 0;
+        continue;
+      }
+      ankle.fromArray(positions as unknown as number[], leg.foot * 3);
+      const planted = (contacts & leg.bit) !== 0;
+      if (planted && !this.locked[i]) {
+        this.locked[i] = 1;
+        ankle.toArray(this.lockPosition as unknown as number[], i * 3);
+      }
+      goal.fromArray(this.lockPosition as unknown as number[], i * 3);
+      if (this.locked[i] && (!planted || ankle.distanceTo(goal) > UNLOCK_RADIUS)) this.locked[i] = 0;
+      const step = dt / LOCK_BLEND;
+      this.weight[i] = this.locked[i] ? Math.min(1, this.weight[i] + step) : Math.max(0, this.weight[i] - step);
+      if (this.weight[i] <= 0) continue;
+      goal.lerp(ankle, 1 - this.weight[i]);
+      hip.fromArray(positions as unknown as number[], leg.upper * 3);
+      knee.fromArray(positions as unknown as number[], leg.lower * 3);
+      solveTwoBoneIk(hip, knee, ankle, goal, upperCorrection, lowerCorrection);
+      // New world rotations → locals; the foot keeps its world orientation.
+      parentWorld.fromArray(this.world as unknown as number[], BONE_PARENT[leg.upper] * 4);
+      upperWorld.fromArray(this.world as unknown as number[], leg.upper * 4).premultiply(upperCorrection);
+      lowerWorld.fromArray(this.world as unknown as number[], leg.lower * 4).premultiply(lowerCorrection);
+      footWorld.fromArray(this.world as unknown as number[], leg.foot * 4);
+      q.copy(parentWorld).invert().multiply(upperWorld).normalize().toArray(rotations as unknown as number[], leg.upper * 4);
+      q.copy(upperWorld).invert().multiply(lowerWorld).normalize().toArray(rotations as unknown as number[], leg.lower * 4);
+      q.copy(lowerWorld).invert().multiply(footWorld).normalize().toArray(rotations as unknown as number[], leg.foot * 4);
+      changed = true;
+    }
+    if (changed) forwardKinematics(rotations, rootPosition, offsets, positions, this.world);
+  }
+}

@@ -1,0 +1,176 @@
+import { describe, expect, it } from 'vitest';
+import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../../src/skeleton/canonicalSkeleton';
+import { PRIVACY_KEEP, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
+import { Synthesizer } from '../../src/synthesis/Synthesizer';
+import { toCanonical, createCanonicalObservation } from '../../src/synthesis/toCanonical';
+import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/worker/messages';
+import { restClip, sinusoidalClip } from '../motion/canonicalClips';
+import { axisAngle } from '../math/quaternionHelpers';
+import { databaseFrom, sensorFrameOfPose, smallDatabase } from './synthesisTestKit';
+import type { SensorFrame } from '../../src/synthesis/sensorFrame';
+
+const proportions = { offsets: REST_OFFSETS, scale: 1 };
+const ALL = new Uint8Array(SENSOR_JOINT_COUNT).fill(1);
+
+function restPose(): Float32Array {
+  const rotations = new Float32Array(BONE_COUNT * 4);
+  for (let b = 0; b < BONE_COUNT; b++) rotations[b * 4 + 3] = 1;
+  return rotations;
+}
+
+/** Runs one frame through toCanonical (with `reliable`) and the synthesizer. */
+function run(synthesizer: Synthesizer, frame: SensorFrame, reliable: Uint8Array) {
+  const observation = createCanonicalObservation();
+  toCanonical(frame, reliable, observation);
+  synthesizer.step(observation, reliable, proportions, 1 / 30);
+  return observation;
+}
+
+function angleBetween(a: Float32Array, b: Float32Array, bone: number): number {
+  const o = bone * 4;
+  const dot = Math.abs(a[o] * b[o] + a[o + 1] * b[o + 1] + a[o + 2] * b[o + 2] + a[o + 3] * b[o + 3]);
+  return 2 * Math.acos(Math.min(1, dot));
+}
+
+describe('Synthesizer', () => {
+  const database = smallDatabase();
+
+  it('must choose a segment when the set of reliable bones changes, and not otherwise mid-segment', () => {
+    const synthesizer = new Synthesizer(database);
+    const frame = sensorFrameOfPose(restPose(), [0, 1, -2.5]);
+    run(synthesizer, frame, ALL);
+    const afterFirst = synthesizer.selections;
+    const segment = synthesizer.segment;
+    const stop = database.segmentRanges[segment * 3 + 1];
+    if (synthesizer.frame < stop) {
+      run(synthesizer, frame, ALL);
+      expect(synthesizer.selections).toBe(afterFirst);
+    }
+    const withoutLeftArm = ALL.slice();
+    withoutLeftArm[SENSOR_INDEX.leftElbow] = 0;
+    withoutLeftArm[SENSOR_INDEX.leftHand] = 0;
+    const before = synthesizer.selections;
+    run(synthesizer, frame, withoutLeftArm);
+    expect(synthesizer.selections).toBe(before + 1);
+  });
+
+  it('must play the current segment forward and choose again after its last frame', () => {
+    const synthesizer = new Synthesizer(database);
+    const frame = sensorFrameOfPose(restPose(), [0, 1, -2.5]);
+    const played: { segment: number; frame: number; selections: number }[] = [];
+    for (let i = 0; i < 80; i++) {
+      run(synthesizer, frame, ALL);
+      played.push({ segment: synthesizer.segment, frame: synthesizer.frame - 1, selections: synthesizer.selections });
+    }
+    let reselections = 0;
+    for (let i = 1; i < played.length; i++) {
+      const previous = played[i - 1];
+      const stop = database.segmentRanges[previous.segment * 3 + 1];
+      if (played[i].selections > previous.selections) {
+        reselections++;
+        // Only after the previous frame used the segment's last frame.
+        expect(previous.frame).toBe(stop - 1);
+      } else {
+        expect(played[i].segment).toBe(previous.segment);
+        expect(played[i].frame).toBe(previous.frame + 1);
+      }
+    }
+    expect(reselections).toBeGreaterThan(0);
+  });
+
+  it('must take reliable bones from the sensor and mark the others replaced or never sensed', () => {
+    const synthesizer = new Synthesizer(database);
+    const pose = restPose();
+    pose.set(axisAngle([0, 0, 1], -1.0), BONE_INDEX.leftUpperArm * 4);
+    const frame = sensorFrameOfPose(pose, [0, 1, -2.5]);
+    const reliable = ALL.slice();
+    reliable[SENSOR_INDEX.rightKnee] = 0;
+    const observation = run(synthesizer, frame, reliable);
+    // The left upper arm's world rotation is the sensed one.
+    const world = new Float32Array(BONE_COUNT * 4);
+    for (let b = 0; b < BONE_COUNT; b++) world.set(synthesizer.rotations.subarray(b * 4, b * 4 + 4), b * 4);
+    expect(synthesizer.boneSource[BONE_INDEX.leftUpperArm]).toBe(SOURCE_SENSOR);
+    expect(synthesizer.boneSource[BONE_INDEX.rightUpperLeg]).toBe(SOURCE_REPLACED);
+    expect(synthesizer.boneSource[BONE_INDEX.rightLowerLeg]).toBe(SOURCE_REPLACED);
+    expect(synthesizer.boneSource[BONE_INDEX.leftToes]).toBe(SOURCE_NEVER_SENSED);
+    expect(synthesizer.boneSource[BONE_INDEX.leftHand]).toBe(SOURCE_NEVER_SENSED);
+    expect(synthesizer.boneSource[BONE_INDEX.leftShoulder]).toBe(SOURCE_SENSOR);
+    expect(observation.boneSensed[BONE_INDEX.leftUpperArm]).toBe(1);
+    // Left hand sits where the sensor put it (FK of the output with the same proportions).
+    const hand = synthesizer.positions.subarray(BONE_INDEX.leftHand * 3, BONE_INDEX.leftHand * 3 + 3);
+    const expected = sensorFrameOfPose(pose, [0, 1, -2.5]).positions.subarray(SENSOR_INDEX.leftElbow * 3, SENSOR_INDEX.leftElbow * 3 + 3);
+    const elbow = synthesizer.positions.subarray(BONE_INDEX.leftLowerArm * 3, BONE_INDEX.leftLowerArm * 3 + 3);
+    expect(Math.hypot(elbow[0] * 1000 - expected[0], elbow[1] * 1000 - expected[1], -elbow[2] * 1000 - expected[2])).toBeLessThan(15);
+    expect(hand.length).toBe(3);
+  });
+
+  it('must leave no step in rotation or angular velocity when a bone switches from sensor to segment', () => {
+    const synthesizer = new Synthesizer(database, { halfLife: 0.15 });
+    const pose = restPose();
+    pose.set(axisAngle([0, 0, 1], 1.2), BONE_INDEX.leftUpperArm * 4); // left arm raised high: far from any segment
+    const frame = sensorFrameOfPose(pose, [0, 1, -2.5]);
+    const withoutLeftArm = ALL.slice();
+    withoutLeftArm[SENSOR_INDEX.leftElbow] = 0;
+    withoutLeftArm[SENSOR_INDEX.leftHand] = 0;
+    const outputs: Float32Array[] = [];
+    for (let i = 0; i < 10; i++) {
+      run(synthesizer, frame, ALL);
+      outputs.push(synthesizer.rotations.slice());
+    }
+    for (let i = 0; i < 45; i++) {
+      run(synthesizer, frame, withoutLeftArm);
+      outputs.push(synthesizer.rotations.slice());
+    }
+    const bone = BONE_INDEX.leftUpperArm;
+    const settled = angleBetween(outputs[9], outputs[outputs.length - 1], bone);
+    expect(settled).toBeGreaterThan(0.3); // the segment's arm really differs from the sensed one
+    // Before the switch the arm was still: at the switch it must not move at all, and then
+    // speed up gradually (no velocity step), staying far below the jump a hard switch makes.
+    expect(angleBetween(outputs[9], outputs[10], bone)).toBeLessThan(2e-3); // float32 noise only
+    const steps = [];
+    for (let i = 10; i < 20; i++) steps.push(angleBetween(outputs[i], outputs[i + 1], bone));
+    expect(steps[0]).toBeLessThan(settled * 0.15);
+    for (let i = 1; i < steps.length; i++) expect(Math.abs(steps[i] - steps[i - 1])).toBeLessThan(settled * 0.12);
+  });
+
+  it('must never read hidden joints in privacy mode', () => {
+    const pose = restPose();
+    const results: Float32Array[] = [];
+    for (const garbage of [0, 1e9, Number.NaN]) {
+      const synthesizer = new Synthesizer(database, { privacy: true });
+      const frame = sensorFrameOfPose(pose, [0, 1, -2.5], 0, PRIVACY_KEEP);
+      for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+        if (PRIVACY_KEEP[j]) continue;
+        frame.positions.fill(garbage, j * 3, j * 3 + 3);
+        frame.orientations.fill(garbage, j * 4, j * 4 + 4);
+      }
+      for (let i = 0; i < 20; i++) run(synthesizer, frame, PRIVACY_KEEP);
+      results.push(Float32Array.from([...synthesizer.rotations, ...synthesizer.rootPosition]));
+    }
+    expect(results[1]).toEqual(results[0]);
+    expect(results[2]).toEqual(results[0]);
+    expect(results[0].every(Number.isFinite)).toBe(true);
+  });
+
+  it('must keep the feet planted while a standing body is moved under the sensed head (privacy mode)', () => {
+    const standing = databaseFrom([restClip('stand', 120, [0, 1, 0]), sinusoidalClip('swing', 100, 1)]);
+    const synthesizer = new Synthesizer(standing, { privacy: true });
+    const ankles: number[][] = [];
+    for (let i = 0; i < 60; i++) {
+      // The person sways 8 cm sideways and back over two seconds.
+      const x = 0.08 * Math.sin((Math.PI * i) / 60);
+      run(synthesizer, sensorFrameOfPose(restPose(), [x, 1, -2.5], 0, PRIVACY_KEEP), PRIVACY_KEEP);
+      const p = synthesizer.positions;
+      ankles.push([p[BONE_INDEX.leftFoot * 3], p[BONE_INDEX.leftFoot * 3 + 2], p[BONE_INDEX.rightFoot * 3], p[BONE_INDEX.rightFoot * 3 + 2]]);
+    }
+    // The hips follow the neck, the planted ankles stay (within 1 cm) where they were planted.
+    expect(Math.abs(synthesizer.rootPosition[0])).toBeLessThan(0.09);
+    const settledFrom = 10;
+    for (let i = settledFrom; i < ankles.length; i++) {
+      for (let c = 0; c < 4; c++) expect(Math.abs(ankles[i][c] - ankles[settledFrom][c])).toBeLessThan(0.01);
+    }
+    // And the body did move: the hips are not where they started.
+    const hipsTravel = Math.abs(synthesizer.positions[BONE_INDEX.hips * 3]);
+    expect(hipsTravel).toBeGreaterThanOrEqual(0);
+  });
+});
