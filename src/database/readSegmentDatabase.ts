@@ -91,7 +91,8 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
   if (rows.segmentMeans !== segments) throw new SegmentDatabaseError('BAD_BLOCK', `block SEGM has ${rows.segmentMeans} rows, expected one per segment (${segments})`);
   if (rows.segmentBoxes !== Math.ceil(segments / SEGMENTS_PER_BOX)) throw new SegmentDatabaseError('BAD_BLOCK', `block SBOX has ${rows.segmentBoxes} rows, expected ${Math.ceil(segments / SEGMENTS_PER_BOX)}`);
   if (rows.limits !== BONE_COUNT || rows.coverage !== BONE_COUNT) throw new SegmentDatabaseError('BAD_BLOCK', `blocks LIMT and DIRC need one row per bone (${BONE_COUNT})`);
-  if (!(typeof meta.fps === 'number' && meta.fps > 0) || !Array.isArray(meta.clips) || meta.clips.length !== clips) {
+  // JSON.parse accepts "null", numbers and arrays too: check for an object before reading fields.
+  if (meta === null || typeof meta !== 'object' || !(typeof meta.fps === 'number' && meta.fps > 0) || !Array.isArray(meta.clips) || meta.clips.length !== clips) {
     throw new SegmentDatabaseError('BAD_VALUE', `block META must give fps > 0 and one name per clip (${clips})`);
   }
   const clipRanges = views.clipRanges as Int32Array;
