@@ -14,8 +14,8 @@ export function sinusoidalClip(name: string, frames: number, seed: number, fps =
     const t = f / fps;
     for (let bone = 0; bone < BONE_COUNT; bone++) {
       const axis: [number, number, number] = [Math.sin(bone + seed), Math.cos(2 * bone + seed), Math.sin(3 * bone - seed)];
-      const amplitude = bone === BONE_INDEX.hips ? 0.15 : 0.6;
-      const angle = amplitude * Math.sin(2 * Math.PI * (0.4 + 0.07 * bone + 0.1 * seed) * t + bone);
+      const amplitude = bone === BONE_INDEX.hips ? 0.05 : 0.2;
+      const angle = amplitude * Math.sin(2 * Math.PI * (0.2 + 0.03 * bone + 0.1 * seed) * t + bone);
       let q = axisAngle(axis, angle);
       // The hips also turn slowly about +y: the body-space values must not depend on it.
       if (bone === BONE_INDEX.hips) q = multiply(axisAngle([0, 1, 0], 0.8 * Math.sin(0.5 * t) + seed), q);
