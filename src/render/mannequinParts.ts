@@ -50,7 +50,6 @@ const Y: [number, number, number] = [0, 1, 0];
 const Z: [number, number, number] = [0, 0, 1];
 const DOWN: [number, number, number] = [0, -1, 0];
 
-const hips = restJoint('hips');
 const spine = restJoint('spine');
 const chest = restJoint('chest');
 const upperChest = restJoint('upperChest');
@@ -90,11 +89,11 @@ function ball(name: string, centre: [number, number, number], radius: number, bo
       axis: X,
       u: Y,
       stations: [{ s: 0, ru: radius, rv: radius }],
-      radial: 14,
+      radial: 12,
       rings: 1,
       capStart: radius,
       capEnd: radius,
-      capRings: 4,
+      capRings: 3,
       weights: rigid(boneName),
     },
   };
@@ -110,21 +109,25 @@ const torso: MannequinPart = {
     u: X,
     // rv runs along v = y × x = −z, so a positive cv moves the section BACKWARDS.
     stations: [
-      { s: 0.86, ru: 0.12, rv: 0.085, cv: 0.0 },
-      { s: 0.91, ru: 0.155, rv: 0.1, cv: 0.005 },
-      { s: 0.98, ru: 0.16, rv: 0.105, cv: 0.012 },
-      { s: 1.06, ru: 0.135, rv: 0.092, cv: 0.005 },
-      { s: 1.12, ru: 0.128, rv: 0.09, cv: 0.0 },
-      { s: 1.22, ru: 0.145, rv: 0.1, cv: -0.008 },
-      { s: 1.32, ru: 0.165, rv: 0.108, cv: -0.012 },
-      { s: 1.4, ru: 0.17, rv: 0.098, cv: -0.004 },
+      { s: 0.86, ru: 0.135, rv: 0.088, cv: 0.004 },
+      { s: 0.91, ru: 0.175, rv: 0.104, cv: 0.008 },
+      { s: 0.96, ru: 0.174, rv: 0.106, cv: 0.014 },
+      { s: 1.03, ru: 0.15, rv: 0.096, cv: 0.008 },
+      { s: 1.1, ru: 0.13, rv: 0.088, cv: 0.0 },
+      { s: 1.18, ru: 0.138, rv: 0.094, cv: -0.006 },
+      { s: 1.28, ru: 0.158, rv: 0.106, cv: -0.014 },
+      { s: 1.36, ru: 0.172, rv: 0.106, cv: -0.012 },
+      { s: 1.41, ru: 0.176, rv: 0.097, cv: -0.004 },
+      // Sloping shoulders (trapezius) up to the base of the neck.
+      { s: 1.45, ru: 0.158, rv: 0.088, cv: 0.0 },
+      { s: 1.475, ru: 0.115, rv: 0.074, cv: 0.004 },
     ],
-    radial: 28,
-    rings: 30,
-    capStart: 0.05,
-    capEnd: 0.075,
-    capRings: 6,
-    exponent: 2.4,
+    radial: 32,
+    rings: 24,
+    capStart: 0.045,
+    capEnd: 0.025,
+    capRings: 4,
+    exponent: 2.5,
     weights: torsoWeights,
   },
 };
@@ -138,9 +141,9 @@ const neckPart: MannequinPart = {
     axis: Y,
     u: X,
     stations: [
-      { s: -0.06, ru: 0.05, rv: 0.052, cv: 0.006 },
-      { s: 0.05, ru: 0.043, rv: 0.047, cv: 0.004 },
-      { s: 0.14, ru: 0.043, rv: 0.047, cv: 0.0 },
+      { s: -0.04, ru: 0.062, rv: 0.062, cv: 0.008 },
+      { s: 0.04, ru: 0.054, rv: 0.056, cv: 0.004 },
+      { s: 0.13, ru: 0.051, rv: 0.054, cv: -0.002 },
     ],
     radial: 16,
     rings: 8,
@@ -156,25 +159,31 @@ const neckPart: MannequinPart = {
   },
 };
 
+/** Head: an ellipsoid, 21 cm tall, tapered below its equator into a jaw and chin. */
+const HEAD_CENTRE: [number, number, number] = [0, head[1] + 0.1, 0.008];
+const HEAD_HALF_HEIGHT = 0.105;
 const headPart: MannequinPart = {
   name: 'head',
   material: 'body',
   mirrored: false,
   tube: {
-    origin: [0, 0, 0],
+    origin: HEAD_CENTRE,
     axis: Y,
     u: X,
-    stations: [
-      { s: head[1] + 0.03, ru: 0.052, rv: 0.06, cv: -0.022 },
-      { s: head[1] + 0.07, ru: 0.068, rv: 0.085, cv: -0.016 },
-      { s: head[1] + 0.12, ru: 0.077, rv: 0.097, cv: -0.006 },
-      { s: head[1] + 0.15, ru: 0.075, rv: 0.094, cv: 0.0 },
-    ],
+    stations: [{ s: 0, ru: 0.077, rv: 0.097 }],
     radial: 24,
-    rings: 12,
-    capStart: 0.03,
-    capEnd: 0.058,
-    capRings: 6,
+    rings: 1,
+    capStart: HEAD_HALF_HEIGHT,
+    capEnd: HEAD_HALF_HEIGHT,
+    capRings: 10,
+    deform: (p) => {
+      // t² has zero slope at the equator, so the taper keeps the surface smooth there.
+      const t = (p[1] - HEAD_CENTRE[1]) / HEAD_HALF_HEIGHT;
+      const below = t < 0 ? t * t : 0;
+      const above = t > 0 ? t * t : 0;
+      p[0] = HEAD_CENTRE[0] + (p[0] - HEAD_CENTRE[0]) * (1 - 0.3 * below);
+      p[2] = HEAD_CENTRE[2] + (p[2] - HEAD_CENTRE[2]) * (1 - 0.15 * below) + 0.014 * below - 0.008 * above;
+    },
     weights: rigid('head'),
   },
 };
@@ -189,24 +198,24 @@ const armPart: MannequinPart = {
     u: Y,
     // v = x × y = +z
     stations: [
-      { s: 0.11, ru: 0.045, rv: 0.045 },
-      { s: 0.2, ru: 0.052, rv: 0.05 },
-      { s: 0.28, ru: 0.046, rv: 0.043 },
-      { s: 0.4, ru: 0.037, rv: 0.037 },
-      { s: lowerArm[0], ru: 0.033, rv: 0.035 },
-      { s: 0.53, ru: 0.037, rv: 0.04 },
-      { s: 0.64, ru: 0.029, rv: 0.032 },
-      { s: hand[0] - 0.01, ru: 0.022, rv: 0.03 },
+      { s: upperArm[0] + 0.01, ru: 0.04, rv: 0.04 },
+      { s: 0.24, ru: 0.047, rv: 0.046 },
+      { s: 0.31, ru: 0.042, rv: 0.04 },
+      { s: 0.41, ru: 0.033, rv: 0.033 },
+      { s: lowerArm[0], ru: 0.029, rv: 0.031 },
+      { s: 0.52, ru: 0.035, rv: 0.038 },
+      { s: 0.63, ru: 0.028, rv: 0.031 },
+      { s: hand[0] - 0.012, ru: 0.02, rv: 0.026 },
     ],
     radial: 16,
-    rings: 36,
-    capStart: 0.03,
-    capEnd: 0.015,
+    rings: 28,
+    capStart: 0.02,
+    capEnd: 0.012,
     capRings: 3,
     weights: (_p, s) =>
       chainWeights(s, [
-        { at: -Infinity, bone: bone('leftShoulder'), halfWidth: 0 },
-        { at: upperArm[0], bone: bone('leftUpperArm'), halfWidth: 0.045 },
+        // The tube starts inside the shoulder ball, so all of it follows the upper arm.
+        { at: -Infinity, bone: bone('leftUpperArm'), halfWidth: 0 },
         { at: lowerArm[0], bone: bone('leftLowerArm'), halfWidth: 0.035 },
         { at: hand[0], bone: bone('leftHand'), halfWidth: 0.02 },
       ]),
@@ -255,7 +264,7 @@ const thumbPart: MannequinPart = {
   tube: {
     origin: [hand[0] + 0.015, hand[1] - 0.006, hand[2] + 0.022],
     axis: thumbDirection,
-    u: Y_perpendicular(thumbDirection),
+    u: perpendicularFromY(thumbDirection),
     stations: [
       { s: 0.0, ru: 0.014, rv: 0.016 },
       { s: 0.03, ru: 0.012, rv: 0.013 },
@@ -280,18 +289,19 @@ const legPart: MannequinPart = {
     u: X,
     // v = (−y) × x = +z
     stations: [
-      { s: -0.06, ru: 0.075, rv: 0.08 },
-      { s: 0.03, ru: 0.085, rv: 0.086 },
-      { s: 0.16, ru: 0.074, rv: 0.076 },
-      { s: 0.33, ru: 0.058, rv: 0.06 },
-      { s: 0.42, ru: 0.05, rv: 0.052 },
-      { s: 0.51, ru: 0.052, rv: 0.055, cv: -0.008 },
-      { s: 0.58, ru: 0.05, rv: 0.053, cv: -0.01 },
-      { s: 0.74, ru: 0.034, rv: 0.036, cv: -0.003 },
-      { s: 0.82, ru: 0.03, rv: 0.032 },
+      { s: -0.06, ru: 0.05, rv: 0.06 },
+      { s: 0.04, ru: 0.07, rv: 0.076 },
+      { s: 0.12, ru: 0.075, rv: 0.078 },
+      { s: 0.2, ru: 0.068, rv: 0.071 },
+      { s: 0.33, ru: 0.053, rv: 0.055 },
+      { s: 0.42, ru: 0.043, rv: 0.045 },
+      { s: 0.5, ru: 0.049, rv: 0.052, cv: -0.008 },
+      { s: 0.58, ru: 0.048, rv: 0.051, cv: -0.01 },
+      { s: 0.74, ru: 0.033, rv: 0.035, cv: -0.003 },
+      { s: 0.82, ru: 0.029, rv: 0.031 },
     ],
-    radial: 16,
-    rings: 42,
+    radial: 20,
+    rings: 30,
     capStart: 0.04,
     capEnd: 0.03,
     capRings: 3,
@@ -339,7 +349,7 @@ const footPart: MannequinPart = {
 };
 
 /** A unit vector perpendicular to `axis`, taken from world y where possible. */
-function Y_perpendicular(axis: readonly [number, number, number]): [number, number, number] {
+function perpendicularFromY(axis: readonly [number, number, number]): [number, number, number] {
   const dot = axis[1];
   const p: [number, number, number] = [-axis[0] * dot, 1 - axis[1] * dot, -axis[2] * dot];
   const length = Math.hypot(...p);
@@ -356,11 +366,9 @@ export const MANNEQUIN_PARTS: readonly MannequinPart[] = [
   thumbPart,
   legPart,
   footPart,
-  ball('leftShoulderBall', upperArm, 0.05, 'leftUpperArm', true),
-  ball('leftElbowBall', lowerArm, 0.038, 'leftLowerArm', true),
-  ball('leftWristBall', hand, 0.027, 'leftHand', true),
-  ball('leftKneeBall', lowerLeg, 0.056, 'leftLowerLeg', true),
-  ball('leftAnkleBall', foot, 0.036, 'leftFoot', true),
+  ball('leftShoulderBall', upperArm, 0.047, 'leftUpperArm', true),
+  ball('leftElbowBall', lowerArm, 0.04, 'leftLowerArm', true),
+  ball('leftWristBall', hand, 0.029, 'leftHand', true),
+  ball('leftKneeBall', lowerLeg, 0.051, 'leftLowerLeg', true),
+  ball('leftAnkleBall', foot, 0.04, 'leftFoot', true),
 ];
-
-void hips;
