@@ -57,7 +57,8 @@ describe('sensorMapping', () => {
       expect(SENSOR_JOINTS).toContain(entry.to);
       expect(entry.from).not.toBe(entry.to);
     }
-    // The sensor has no joints on the spine between torso and neck, on the toes or fingers.
-    for (const bone of ['spine', 'upperChest', 'leftToes', 'rightToes', 'leftHand', 'rightHand'] as const) expect(NEVER_SENSED_BONES).toContain(bone);
+    // Hands and feet have no orientation and no joint beyond them (fingers, toes): their
+    // bones and the toes can never come from the sensor.
+    for (const bone of ['leftHand', 'rightHand', 'leftFoot', 'rightFoot', 'leftToes', 'rightToes'] as const) expect(NEVER_SENSED_BONES).toContain(bone);
   });
 });
