@@ -118,7 +118,7 @@ export function detectBoneMap(nodeNames: Iterable<string>): AvatarBoneBinding {
     const missing = best === null ? REQUIRED_HUMANOID_BONES : best.missing;
     const scheme = best === null || nothingMatched ? 'hoten' : best.binding.map;
     const what = nothingMatched
-      ? 'no node is named like a hoten/VRM, Mixamo or Ready Player Me bone'
+      ? `no node is named like a hoten/VRM, Mixamo or Ready Player Me bone, so all core bones are missing (${missing.join(', ')})`
       : `it looks like ${DISPLAY_NAME[scheme]} but misses ${missing.map((bone) => describeBone(bone, scheme)).join(', ')}`;
     throw new AvatarError(
       'NOT_HUMANOID',

@@ -1,0 +1,194 @@
+import { Group, type Object3D, type SkinnedMesh } from 'three';
+import { type GLTF, GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
+import { type VRM, VRMLoaderPlugin, VRMUtils } from '@pixiv/three-vrm';
+import { CANONICAL_BONES, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
+import { AvatarError } from './avatarError';
+import { type AvatarBoneMapName, detectBoneMap, REQUIRED_HUMANOID_BONES } from './avatarBoneMaps';
+import { checkAvatarSize, detectAvatarContainer } from './avatarFormat';
+import { PoseRetarget, type RetargetBones } from './retarget';
+
+/** Where an avatar comes from: a URL (relative URLs resolve against the page), a picked File, or bytes. */
+export type AvatarSource = string | URL | Blob | ArrayBuffer;
+
+/** What kind of rig an avatar turned out to have. */
+export type AvatarKind = 'vrm0' | 'vrm1' | AvatarBoneMapName;
+
+export interface LoadAvatarOptions {
+  /** File name for format detection and messages when `source` is an ArrayBuffer or unnamed Blob. */
+  fileName?: string;
+  /** Cancels a URL download. */
+  signal?: AbortSignal;
+}
+
+/** A loaded avatar, bound to the canonical skeleton. */
+export interface Avatar {
+  /** Add this to the scene. It faces +z, feet at y = 0 (as authored), metres. */
+  readonly object: Group;
+  readonly kind: AvatarKind;
+  /** Hips height in the rest pose, metres above the avatar's origin. */
+  readonly hipsHeight: number;
+  /**
+   * Poses the avatar with a canonical pose. Allocation-free.
+   *
+   * @param rootPosition [3] canonical hips position, metres (PoseMessage.rootPosition).
+   * @param rotations [B×4] canonical local rotations x,y,z,w (PoseMessage.rotations).
+   */
+  applyPose(rootPosition: ArrayLike<number>, rotations: ArrayLike<number>): void;
+  /** Advances time-based parts (VRM spring bones, expressions); a no-op for plain glTF. Seconds. */
+  update(deltaSeconds: number): void;
+  /** Removes the avatar from its parent and frees its GPU resources. */
+  dispose(): void;
+}
+
+/**
+ * Loads an avatar: .vrm (VRM 0.x or 1.0, through its normalized humanoid bones; VRM 0.x is
+ * turned to face +z) or a .glb/.gltf humanoid named like the hoten, Mixamo or Ready Player Me
+ * rigs (see avatarBoneMaps.ts).
+ *
+ * @throws AvatarError with code LOAD_FAILED, NOT_HUMANOID, UNSUPPORTED_FORMAT or TOO_LARGE.
+ */
+export async function loadAvatar(source: AvatarSource, options: LoadAvatarOptions = {}): Promise<Avatar> {
+  const { bytes, fileName, resourcePath } = await readSource(source, options);
+  const container = detectAvatarContainer(bytes, fileName);
+  const loader = new GLTFLoader();
+  loader.register((parser) => new VRMLoaderPlugin(parser));
+  let gltf: GLTF;
+  try {
+    gltf = await loader.parseAsync(container === 'glb' ? bytes : new TextDecoder().decode(bytes), resourcePath);
+  } catch (error) {
+    throw new AvatarError(
+      'LOAD_FAILED',
+      `Could not read ${describe(fileName)} as glTF: ${errorMessage(error)}. Export it again as glTF 2.0 (.glb keeps textures inside the file).`,
+      { cause: error },
+    );
+  }
+  const vrm = gltf.userData.vrm as VRM | undefined;
+  return vrm === undefined ? bindGltf(gltf) : bindVrm(vrm);
+}
+
+async function readSource(source: AvatarSource, options: LoadAvatarOptions): Promise<{ bytes: ArrayBuffer; fileName: string; resourcePath: string }> {
+  if (source instanceof ArrayBuffer) {
+    checkAvatarSize(source.byteLength, describe(options.fileName ?? ''));
+    return { bytes: source, fileName: options.fileName ?? '', resourcePath: '' };
+  }
+  if (typeof Blob !== 'undefined' && source instanceof Blob) {
+    const fileName = options.fileName ?? ('name' in source && typeof source.name === 'string' ? source.name : '');
+    checkAvatarSize(source.size, describe(fileName));
+    return { bytes: await source.arrayBuffer(), fileName, resourcePath: '' };
+  }
+  const url = new URL(String(source), typeof location === 'undefined' ? undefined : location.href);
+  let response: Response;
+  try {
+    response = await fetch(url, { signal: options.signal });
+  } catch (error) {
+    throw new AvatarError('LOAD_FAILED', `Could not download the avatar from ${url.href}: ${errorMessage(error)}. Check the address and your connection.`, { cause: error });
+  }
+  if (!response.ok) {
+    throw new AvatarError('LOAD_FAILED', `Could not download the avatar from ${url.href}: HTTP ${response.status} ${response.statusText}. Check the address.`);
+  }
+  const declared = Number(response.headers.get('content-length') ?? '0');
+  const fileName = options.fileName ?? url.pathname;
+  checkAvatarSize(declared, describe(fileName));
+  const bytes = await response.arrayBuffer();
+  checkAvatarSize(bytes.byteLength, describe(fileName));
+  // External .gltf buffers and textures resolve next to the file.
+  return { bytes, fileName, resourcePath: new URL('.', url).href };
+}
+
+/** Binds a VRM through its normalized humanoid (identity rest rotations, T-pose). */
+function bindVrm(vrm: VRM): Avatar {
+  const isVrm0 = vrm.meta.metaVersion === '0';
+  VRMUtils.removeUnnecessaryVertices(vrm.scene);
+  VRMUtils.combineSkeletons(vrm.scene);
+  // VRM 0.x models face −z; the canonical space faces +z.
+  VRMUtils.rotateVRM0(vrm);
+  const object = new Group();
+  object.name = 'avatar';
+  object.add(vrm.scene);
+  const bones: Partial<Record<CanonicalBoneName, Object3D>> = {};
+  for (const name of CANONICAL_BONES) {
+    const node = vrm.humanoid.getNormalizedBoneNode(name);
+    if (node !== null) bones[name] = node;
+  }
+  requireCoreBones(bones, 'VRM');
+  prepareMeshes(vrm.scene);
+  const retarget = new PoseRetarget(object, bones);
+  return {
+    object,
+    kind: isVrm0 ? 'vrm0' : 'vrm1',
+    hipsHeight: retarget.hipsHeight,
+    applyPose(rootPosition, rotations) {
+      retarget.apply(rootPosition, rotations);
+      // Copies the normalized pose onto the model's own bones.
+      vrm.humanoid.update();
+    },
+    update(deltaSeconds) {
+      vrm.update(deltaSeconds);
+    },
+    dispose() {
+      object.removeFromParent();
+      VRMUtils.deepDispose(vrm.scene);
+    },
+  };
+}
+
+/** Binds a plain glTF humanoid through the bone maps. */
+function bindGltf(gltf: GLTF): Avatar {
+  const names: string[] = [];
+  gltf.scene.traverse((node) => {
+    if (node.name !== '') names.push(node.name);
+  });
+  const binding = detectBoneMap(names);
+  const object = new Group();
+  object.name = 'avatar';
+  object.add(gltf.scene);
+  const bones: Partial<Record<CanonicalBoneName, Object3D>> = {};
+  for (const name of CANONICAL_BONES) {
+    const nodeName = binding.nodeNames[name];
+    const node = nodeName === undefined ? undefined : gltf.scene.getObjectByName(nodeName);
+    if (node !== undefined) bones[name] = node;
+  }
+  prepareMeshes(gltf.scene);
+  const retarget = new PoseRetarget(object, bones as RetargetBones);
+  return {
+    object,
+    kind: binding.map,
+    hipsHeight: retarget.hipsHeight,
+    applyPose(rootPosition, rotations) {
+      retarget.apply(rootPosition, rotations);
+    },
+    update() {
+      // Plain glTF has nothing that advances with time.
+    },
+    dispose() {
+      object.removeFromParent();
+      VRMUtils.deepDispose(gltf.scene);
+    },
+  };
+}
+
+function requireCoreBones(bones: Partial<Record<CanonicalBoneName, Object3D>>, what: string): void {
+  const missing = REQUIRED_HUMANOID_BONES.filter((name) => bones[name] === undefined);
+  if (missing.length > 0) {
+    throw new AvatarError('NOT_HUMANOID', `The ${what} humanoid lacks ${missing.join(', ')}. Fix the humanoid bone assignment (e.g. in UniVRM or the VRM Add-on for Blender) and export again.`);
+  }
+}
+
+/**
+ * Skinned meshes move far from their rest bounds when posed, so culling them by the rest
+ * bounding sphere would make limbs vanish at the screen edge; every mesh casts a shadow.
+ */
+function prepareMeshes(root: Object3D): void {
+  root.traverse((node) => {
+    if ((node as SkinnedMesh).isSkinnedMesh) node.frustumCulled = false;
+    if ((node as SkinnedMesh).isMesh) node.castShadow = true;
+  });
+}
+
+function describe(fileName: string): string {
+  return fileName === '' ? 'the avatar file' : `"${fileName.slice(fileName.lastIndexOf('/') + 1)}"`;
+}
+
+function errorMessage(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
+}
