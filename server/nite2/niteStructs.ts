@@ -4,7 +4,7 @@ import { NITE_JOINT_COUNT } from './niteConstants';
 /**
  * koffi definitions of NiTE2's C structs (NiteCTypes.h), x86-64 layout. Byte offsets, checked
  * by tests/server/nite/niteStructs.test.ts against these definitions and by static_assert in
- * the mock library's C copy of the header:
+ * the mock library's C copy of the header (tests/server/nite/niteCTypes.h):
  *
  *   NiteSkeletonJoint (40)     jointType int @0, position {x,y,z float} @4,
  *                              positionConfidence float @16, orientation {x,y,z,w float} @20,
