@@ -12,8 +12,9 @@ import type { NiteJoint } from './niteStructs';
  * x growing to the right of the scene as the sensor sees it (with depth mirroring off), y up,
  * z the distance — and NiTE's LEFT_* / RIGHT_* joints are the person's own sides. That is
  * sensor space already, so the default conversion only sanitises values. Whether a given
- * driver mirrors the depth stream (OpenNI2's PS1080 driver is reported to mirror by default)
- * is for a real sensor to confirm; docs/nite2.md gives the two-step check and the switches:
+ * driver mirrors the depth stream (libfreenect's OpenNI2 driver starts unmirrored; OpenNI2's
+ * PS1080 driver is reported to mirror by default) is for a real sensor to confirm;
+ * docs/nite2.md gives the two-step check and the switches:
  *   mirror     x → −x, and every orientation mirrored the same way;
  *   swapSides  NiTE's LEFT_* joints are taken as the person's right side and vice versa.
  * A mirrored depth stream tracked by a tracker that fits a person facing it needs both.
