@@ -1,0 +1,182 @@
+import {
+  DirectionalLight,
+  Group,
+  HemisphereLight,
+  NeutralToneMapping,
+  type Object3D,
+  PCFShadowMap,
+  PerspectiveCamera,
+  PMREMGenerator,
+  Scene,
+  SRGBColorSpace,
+  WebGLRenderer,
+} from 'three';
+import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
+import { type Backdrop, type BackgroundSpec, createBackdrop, DEFAULT_BACKGROUND } from './backgrounds';
+import { type Framing, frameCamera, HEIGHT_PER_HIPS_HEIGHT } from './cameraFraming';
+
+/** What the scene needs of an avatar (an Avatar from loadAvatar.ts fits). */
+export interface SceneAvatar {
+  readonly object: Object3D;
+  /** Rest hips height, metres; sets the framing. */
+  readonly hipsHeight: number;
+}
+
+export interface SceneOptions {
+  /** Canvas to draw into; one is created (renderer.domElement) when absent. */
+  canvas?: HTMLCanvasElement;
+  background?: BackgroundSpec;
+  framing?: Framing;
+  /** Show the avatar mirrored left–right, like a webcam preview. */
+  mirror?: boolean;
+  /** Drawing buffer size in CSS pixels; 640×480 when absent. Call setSize() on resize. */
+  width?: number;
+  height?: number;
+  /** Device pixel ratio; window.devicePixelRatio (capped at 2) when absent. */
+  pixelRatio?: number;
+}
+
+/** The app's three.js scene: renderer, lights, camera presets, background and one avatar. */
+export interface AvatarScene {
+  readonly renderer: WebGLRenderer;
+  readonly scene: Scene;
+  readonly camera: PerspectiveCamera;
+  readonly canvas: HTMLCanvasElement;
+  /** Shows an avatar (replacing the previous one) and reframes for its size; null removes it. The scene does not dispose avatars. */
+  setAvatar(avatar: SceneAvatar | null): void;
+  setBackground(background: BackgroundSpec): void;
+  setFraming(framing: Framing): void;
+  setMirror(mirror: boolean): void;
+  /** Resizes the drawing buffer (CSS pixels) and refits the camera. */
+  setSize(width: number, height: number): void;
+  render(): void;
+  /** Frees the renderer and the background; the canvas stays in the page. */
+  dispose(): void;
+}
+
+const FIELD_OF_VIEW = 30; // degrees, vertical: little perspective distortion on a body
+const DEFAULT_AVATAR_HEIGHT = 1.76; // metres, framing before an avatar is set
+
+/**
+ * Creates the scene. Lighting: a warm hemisphere for soft ambient light, a key light high in
+ * front (the only shadow caster, so the shadow falls near the feet) and a cool rim light from
+ * behind that separates the figure from the background.
+ */
+export function createScene(options: SceneOptions = {}): AvatarScene {
+  const renderer = new WebGLRenderer({
+    canvas: options.canvas,
+    antialias: true,
+    // Transparent backgrounds need alpha; tests and captures read pixels back.
+    alpha: true,
+    preserveDrawingBuffer: true,
+  });
+  renderer.outputColorSpace = SRGBColorSpace;
+  renderer.toneMapping = NeutralToneMapping;
+  renderer.shadowMap.enabled = true;
+  renderer.shadowMap.type = PCFShadowMap;
+  renderer.setPixelRatio(options.pixelRatio ?? Math.min(globalThis.devicePixelRatio ?? 1, 2));
+
+  const scene = new Scene();
+  // A blurred studio environment gives the wood soft highlights from every side.
+  const pmrem = new PMREMGenerator(renderer);
+  const roomEnvironment = new RoomEnvironment();
+  const environment = pmrem.fromScene(roomEnvironment, 0.04).texture;
+  roomEnvironment.dispose();
+  pmrem.dispose();
+  scene.environment = environment;
+  scene.environmentIntensity = 0.35;
+  const camera = new PerspectiveCamera(FIELD_OF_VIEW, 4 / 3, 0.05, 50);
+
+  scene.add(new HemisphereLight('#f6f4f0', '#8a837c', 0.9));
+  const key = new DirectionalLight('#fffaf2', 2.6);
+  key.position.set(-1.0, 4.5, 1.8);
+  key.target.position.set(0, 0.9, 0);
+  key.castShadow = true;
+  key.shadow.mapSize.set(2048, 2048);
+  key.shadow.camera.left = -1.6;
+  key.shadow.camera.right = 1.6;
+  key.shadow.camera.top = 2.2;
+  key.shadow.camera.bottom = -1.2;
+  key.shadow.camera.near = 0.5;
+  key.shadow.camera.far = 10;
+  key.shadow.bias = -0.0005;
+  key.shadow.normalBias = 0.02;
+  key.shadow.radius = 6;
+  scene.add(key, key.target);
+  const rim = new DirectionalLight('#dfe8ff', 1.6);
+  rim.position.set(1.8, 2.4, -2.8);
+  rim.target.position.set(0, 1.0, 0);
+  scene.add(rim, rim.target);
+
+  // The avatar lives under a root that mirrors it (scale x −1; three flips the face winding).
+  const avatarRoot = new Group();
+  avatarRoot.name = 'avatarRoot';
+  scene.add(avatarRoot);
+
+  let backdrop: Backdrop | null = null;
+  let framing: Framing = options.framing ?? 'full';
+  let avatarHeight = DEFAULT_AVATAR_HEIGHT;
+  let current: SceneAvatar | null = null;
+  let width = options.width ?? 640;
+  let height = options.height ?? 480;
+
+  const fitCamera = (): void => {
+    camera.aspect = width / height;
+    const placement = frameCamera(framing, avatarHeight, camera.aspect, FIELD_OF_VIEW);
+    camera.position.set(...placement.position);
+    camera.lookAt(...placement.target);
+    camera.updateProjectionMatrix();
+  };
+
+  const api: AvatarScene = {
+    renderer,
+    scene,
+    camera,
+    canvas: renderer.domElement,
+    setAvatar(avatar) {
+      if (current !== null) avatarRoot.remove(current.object);
+      current = avatar;
+      if (avatar === null) return;
+      avatarRoot.add(avatar.object);
+      avatarHeight = avatar.hipsHeight * HEIGHT_PER_HIPS_HEIGHT;
+      fitCamera();
+    },
+    setBackground(background) {
+      backdrop?.dispose();
+      backdrop = createBackdrop(background);
+      scene.add(backdrop.objects);
+      renderer.setClearColor(backdrop.clearColor, backdrop.clearAlpha);
+      key.castShadow = backdrop.shadows;
+    },
+    setFraming(next) {
+      framing = next;
+      fitCamera();
+    },
+    setMirror(mirror) {
+      avatarRoot.scale.x = mirror ? -1 : 1;
+    },
+    setSize(nextWidth, nextHeight) {
+      width = Math.max(1, nextWidth);
+      height = Math.max(1, nextHeight);
+      renderer.setSize(width, height);
+      fitCamera();
+    },
+    render() {
+      renderer.render(scene, camera);
+    },
+    dispose() {
+      if (current !== null) avatarRoot.remove(current.object);
+      current = null;
+      backdrop?.dispose();
+      backdrop = null;
+      environment.dispose();
+      key.dispose();
+      rim.dispose();
+      renderer.dispose();
+    },
+  };
+  api.setBackground(options.background ?? DEFAULT_BACKGROUND);
+  api.setMirror(options.mirror ?? false);
+  api.setSize(width, height);
+  return api;
+}

@@ -1,0 +1,57 @@
+import { describe, expect, it } from 'vitest';
+import { CHROMA_GREEN, createBackdrop, DEFAULT_BACKGROUND, parseBackground } from '../../src/render/backgrounds';
+
+describe('parseBackground', () => {
+  it('must default to the room without a warning when bg is absent or empty', () => {
+    expect(parseBackground('')).toEqual({ background: DEFAULT_BACKGROUND, warning: null });
+    expect(parseBackground('?room=3')).toEqual({ background: { kind: 'room' }, warning: null });
+    expect(parseBackground('?bg=')).toEqual({ background: { kind: 'room' }, warning: null });
+  });
+
+  it.each(['transparent', 'green', 'room'] as const)('must accept bg=%s', (kind) => {
+    expect(parseBackground(`?bg=${kind}`)).toEqual({ background: { kind }, warning: null });
+    expect(parseBackground(`bg=${kind.toUpperCase()}`).background).toEqual({ kind });
+  });
+
+  it('must accept a colour written %23rrggbb, #rrggbb in URLSearchParams, or rrggbb', () => {
+    expect(parseBackground('?bg=%23336699')).toEqual({ background: { kind: 'color', color: '#336699' }, warning: null });
+    expect(parseBackground(new URLSearchParams({ bg: '#AABBCC' })).background).toEqual({ kind: 'color', color: '#aabbcc' });
+    expect(parseBackground('?bg=00ff00').background).toEqual({ kind: 'color', color: '#00ff00' });
+  });
+
+  it.each(['blue', '#12345', '#1234567', 'rgb(1,2,3)', '#ggghhh'])('must fall back to the room with a warning for bg=%s', (value) => {
+    const parsed = parseBackground(new URLSearchParams({ bg: value }));
+    expect(parsed.background).toEqual({ kind: 'room' });
+    expect(parsed.warning).toContain(value);
+    expect(parsed.warning).toMatch(/transparent, green, room/);
+  });
+});
+
+describe('createBackdrop', () => {
+  it('must clear transparent to alpha 0 with nothing behind the avatar', () => {
+    const backdrop = createBackdrop({ kind: 'transparent' });
+    expect(backdrop.clearAlpha).toBe(0);
+    expect(backdrop.objects.children).toHaveLength(0);
+    expect(backdrop.shadows).toBe(false);
+  });
+
+  it('must clear green to the chroma key colour with no floor and no shadow', () => {
+    const backdrop = createBackdrop({ kind: 'green' });
+    expect(`#${backdrop.clearColor.getHexString()}`).toBe(CHROMA_GREEN);
+    expect(backdrop.clearAlpha).toBe(1);
+    expect(backdrop.objects.children).toHaveLength(0);
+    expect(backdrop.shadows).toBe(false);
+  });
+
+  it('must give a solid colour a shadow catcher and the room a floor and a wall', () => {
+    const color = createBackdrop({ kind: 'color', color: '#336699' });
+    expect(`#${color.clearColor.getHexString()}`).toBe('#336699');
+    expect(color.objects.children).toHaveLength(1);
+    expect(color.shadows).toBe(true);
+    const room = createBackdrop({ kind: 'room' });
+    expect(room.objects.children).toHaveLength(2);
+    expect(room.shadows).toBe(true);
+    room.dispose();
+    expect(room.objects.parent).toBeNull();
+  });
+});

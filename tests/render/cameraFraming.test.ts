@@ -1,0 +1,41 @@
+import { describe, expect, it } from 'vitest';
+import { frameCamera } from '../../src/render/cameraFraming';
+
+/** Vertical angle under which the camera sees a height, degrees. */
+function seenAngle(placement: ReturnType<typeof frameCamera>, y: number): number {
+  const [, cy, cz] = placement.position;
+  const [, ty] = placement.target;
+  const toTarget = Math.atan2(ty - cy, cz);
+  return ((Math.atan2(y - cy, cz) - toTarget) * 180) / Math.PI;
+}
+
+describe('frameCamera', () => {
+  it('must keep the whole body, feet to head, inside the view for full framing', () => {
+    const placement = frameCamera('full', 1.76, 16 / 9, 30);
+    expect(seenAngle(placement, 1.76)).toBeLessThan(15);
+    expect(seenAngle(placement, 0)).toBeGreaterThan(-15);
+    expect(placement.position[2]).toBeGreaterThan(0); // in front of the avatar, which faces +z
+  });
+
+  it('must frame head and chest, closer, for upper framing', () => {
+    const full = frameCamera('full', 1.76, 16 / 9, 30);
+    const upper = frameCamera('upper', 1.76, 16 / 9, 30);
+    expect(upper.position[2]).toBeLessThan(full.position[2] / 2);
+    expect(seenAngle(upper, 1.76)).toBeLessThan(15); // top of the head in view
+    expect(seenAngle(upper, 1.3)).toBeGreaterThan(-15); // chest in view
+    expect(seenAngle(upper, 1.0)).toBeLessThan(-15); // hips out of view
+  });
+
+  it('must step back for narrow views so the arms still fit', () => {
+    const wide = frameCamera('full', 1.76, 16 / 9, 30);
+    const portrait = frameCamera('full', 1.76, 9 / 16, 30);
+    expect(portrait.position[2]).toBeGreaterThan(wide.position[2] * 1.5);
+  });
+
+  it('must scale with the avatar height', () => {
+    const small = frameCamera('full', 0.88, 1, 30);
+    const large = frameCamera('full', 1.76, 1, 30);
+    expect(large.position[2]).toBeCloseTo(small.position[2] * 2, 6);
+    expect(large.target[1]).toBeCloseTo(small.target[1] * 2, 6);
+  });
+});
