@@ -1,4 +1,6 @@
-import { beforeAll, describe, expect, it } from 'vitest';
+import { rmSync } from 'node:fs';
+import { dirname } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { NiteSourceOptions } from '../../../server/nite2/niteSourceOptions';
 import { createNiteSource } from '../../../server/sources/NiteSource';
 import { type SkeletonSource, SourceError } from '../../../server/sources/SkeletonSource';
@@ -20,6 +22,11 @@ let libraryPath = '';
 
 beforeAll(() => {
   libraryPath = buildMockNiteLibrary();
+});
+
+afterAll(() => {
+  // The library stays mapped while loaded; removing its file is fine on Linux.
+  if (libraryPath !== '') rmSync(dirname(libraryPath), { recursive: true, force: true });
 });
 
 interface Run {

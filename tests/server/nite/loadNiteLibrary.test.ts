@@ -1,4 +1,4 @@
-import { mkdtempSync } from 'node:fs';
+import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -25,6 +25,7 @@ describe('loadNiteLibrary', () => {
         throw new Error('cannot open shared object file: No such file or directory');
       }),
     );
+    rmSync(cwd, { recursive: true, force: true });
     expect(error.code).toBe('NITE_LIBRARY_MISSING');
     for (const path of ['libNiTE2.so (dynamic loader search', join(cwd, 'Redist64', 'libNiTE2.so'), join(cwd, 'NiTE2', 'libNiTE2.so'), '/usr/lib/libNiTE2.so']) {
       expect(error.message).toContain(path);
