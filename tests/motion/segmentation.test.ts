@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { DEFAULT_THRESHOLDS, fastestFrame, poseDistance, segmentByPoseDistance, segmentClip, splitLongSegment } from '../../src/motion/segmentation';
+import { DEFAULT_THRESHOLDS, fastestFrame, minimumSplitPart, poseDistance, segmentByPoseDistance, segmentClip, splitLongSegment } from '../../src/motion/segmentation';
 import { seededRandom } from '../math/quaternionHelpers';
 
 /** Pairs [start0, stop0, start1, stop1, …] as [[start, stop], …] for readable expectations. */
@@ -112,6 +112,27 @@ describe('segmentation', () => {
     const positions = motionFromSpeeds(speeds);
     const ranges = segmentClip(positions, 100, 3, { gThreshold: 100, tThreshold: 30 });
     expect(pairs(ranges)).toEqual([[0, 22], [22, 50], [50, 63], [63, 80], [80, 100]]);
+  });
+
+  it('must split in the interior: a peak within max(2, ⌊T/4⌋) frames of an end is not used', () => {
+    expect(minimumSplitPart(30)).toBe(7);
+    expect(minimumSplitPart(4)).toBe(2);
+    const speeds = new Array(40).fill(0.001);
+    // The fastest step is at frame 2, where a slow segment speeds up; cutting there would leave
+    // a 2-frame segment. The interior peak at 20 is used instead.
+    speeds[2] = 0.09;
+    speeds[38] = 0.08;
+    speeds[20] = 0.03;
+    const positions = motionFromSpeeds(speeds);
+    expect(segmentClip(positions, 40, 3, { gThreshold: 100, tThreshold: 30 })).toEqual([0, 20, 20, 40]);
+    // A still stretch has no peak at all: every split still leaves parts of at least 7 frames.
+    const still = motionFromSpeeds(new Array(70).fill(0));
+    const ranges = segmentClip(still, 70, 3, { gThreshold: 100, tThreshold: 30 });
+    expectCover(ranges, 70);
+    for (let i = 0; i < ranges.length; i += 2) {
+      expect(ranges[i + 1] - ranges[i]).toBeGreaterThanOrEqual(7);
+      expect(ranges[i + 1] - ranges[i]).toBeLessThan(30);
+    }
   });
 
   it('must leave a segment of T − 1 frames whole and split one of T frames', () => {
