@@ -1,0 +1,20 @@
+/**
+ * Stable codes of simulator errors. Callers (the CLI, tests) branch on `code`, never on the message.
+ *
+ *   BAD_SEED          the seed is not a whole number in 0..4294967295
+ *   UNKNOWN_SCENARIO  the scenario name is not one of SCENARIO_NAMES
+ *   BAD_OPTION        an option is missing, malformed or out of range (distance, rate, fps, ...)
+ *   BAD_WINDOW        --start/--duration select no frames of the clip
+ *   INPUT_NOT_FOUND   the BVH file does not exist or cannot be read
+ */
+export type SimulationErrorCode = 'BAD_SEED' | 'UNKNOWN_SCENARIO' | 'BAD_OPTION' | 'BAD_WINDOW' | 'INPUT_NOT_FOUND';
+
+/** A simulator input that cannot be used; `message` says what is wrong and what to do. */
+export class SimulationError extends Error {
+  readonly code: SimulationErrorCode;
+  constructor(code: SimulationErrorCode, message: string) {
+    super(message);
+    this.name = 'SimulationError';
+    this.code = code;
+  }
+}
