@@ -1,0 +1,90 @@
+import { MAX_SEED } from './rng';
+import { isScenarioName, SCENARIO_DESCRIPTIONS, SCENARIO_NAMES } from './scenarios';
+import type { SimulationOptions } from './simulateRecording';
+import { SimulationError } from './SimulationError';
+
+/**
+ * The `npm run simulate` command line, parsed without Node so that build-fixtures runs exactly
+ * the same commands as the README shows. Throws SimulationError (BAD_OPTION, BAD_SEED,
+ * UNKNOWN_SCENARIO) with a message that says what to do.
+ */
+export interface SimulateCommand {
+  /** Path of the BVH file, as given. */
+  readonly bvh: string;
+  /** Path of the output .skel.jsonl, as given. */
+  readonly out: string;
+  /** Frame rate of the BVH file when its header is wrong (importBvh's sourceFps). */
+  readonly sourceFps?: number;
+  /** Everything simulateRecording needs except the clip (clipName is the file's base name). */
+  readonly options: SimulationOptions;
+}
+
+export const SIMULATE_USAGE = [
+  'usage: npm run simulate -- --bvh CLIP.bvh --scenario NAME --seed N --out FILE.skel.jsonl',
+  '         [--start SECONDS] [--duration SECONDS] [--distance METRES] [--rate FACTOR] [--no-truth] [--fps-override FPS]',
+  'scenarios:',
+  ...SCENARIO_NAMES.map((name) => `  ${name.padEnd(15)} ${SCENARIO_DESCRIPTIONS[name]}`),
+].join('\n');
+
+const VALUE_FLAGS = new Set(['bvh', 'scenario', 'seed', 'out', 'start', 'duration', 'distance', 'rate', 'fps-override']);
+const BOOLEAN_FLAGS = new Set(['no-truth', 'help']);
+
+/** Result of parsing: a command to run, or a request for the usage text. */
+export type ParsedSimulateArgs = { kind: 'help' } | { kind: 'run'; command: SimulateCommand };
+
+/** Parses `--flag value`, `--flag=value` and boolean flags; every flag at most once. */
+export function parseSimulateArgs(args: readonly string[]): ParsedSimulateArgs {
+  const values = new Map<string, string>();
+  const flags = new Set<string>();
+  for (let i = 0; i < args.length; i++) {
+    const arg = args[i];
+    const match = /^--([a-z-]+)(?:=(.*))?$/.exec(arg);
+    if (match === null) throw new SimulationError('BAD_OPTION', `unexpected argument "${arg}"; options start with --, see --help`);
+    const [, name, inline] = match;
+    if (BOOLEAN_FLAGS.has(name)) {
+      if (inline !== undefined) throw new SimulationError('BAD_OPTION', `--${name} takes no value`);
+      flags.add(name);
+      continue;
+    }
+    if (!VALUE_FLAGS.has(name)) throw new SimulationError('BAD_OPTION', `unknown option --${name}; see --help`);
+    if (values.has(name)) throw new SimulationError('BAD_OPTION', `--${name} is given twice; give it once`);
+    const value = inline ?? args[++i];
+    if (value === undefined || (inline === undefined && value.startsWith('--'))) throw new SimulationError('BAD_OPTION', `--${name} needs a value`);
+    values.set(name, value);
+  }
+  if (flags.has('help')) return { kind: 'help' };
+
+  const required = (name: string, example: string): string => {
+    const value = values.get(name);
+    if (value === undefined || value === '') throw new SimulationError('BAD_OPTION', `--${name} is missing; give e.g. --${name} ${example}`);
+    return value;
+  };
+  const bvh = required('bvh', '../shared/mocap/cmu/29_03.bvh');
+  const scenario = required('scenario', 'mixed');
+  if (!isScenarioName(scenario)) throw new SimulationError('UNKNOWN_SCENARIO', `--scenario ${scenario}: unknown scenario; use one of ${SCENARIO_NAMES.join(', ')}`);
+  const seedText = required('seed', '7');
+  if (!/^\d+$/.test(seedText) || Number(seedText) > MAX_SEED) throw new SimulationError('BAD_SEED', `--seed ${seedText}: expected a whole number from 0 to ${MAX_SEED}, e.g. --seed 7`);
+  const out = required('out', 'take.skel.jsonl');
+
+  const number = (name: string, what: string): number | undefined => {
+    const text = values.get(name);
+    if (text === undefined) return undefined;
+    const value = Number(text);
+    if (text.trim() === '' || !Number.isFinite(value)) throw new SimulationError('BAD_OPTION', `--${name} ${text}: expected ${what}`);
+    return value;
+  };
+  const sourceFps = number('fps-override', 'the BVH frame rate in frames per second, e.g. 120');
+  if (sourceFps !== undefined && !(sourceFps > 0 && sourceFps <= 1000)) throw new SimulationError('BAD_OPTION', `--fps-override ${sourceFps}: expected a frame rate from 1 to 1000`);
+  const baseName = bvh.replace(/\\/g, '/').split('/').pop()!.replace(/\.bvh$/i, '');
+  const options: SimulationOptions = {
+    scenario,
+    seed: Number(seedText),
+    startSeconds: number('start', 'a time in seconds, e.g. 2.5'),
+    durationSeconds: number('duration', 'a length in seconds, e.g. 5'),
+    distanceMetres: number('distance', 'a distance in metres, e.g. 2.5'),
+    rate: number('rate', 'a factor, e.g. 0.5 for half as many failures'),
+    includeTruth: !flags.has('no-truth'),
+    clipName: baseName,
+  };
+  return { kind: 'run', command: { bvh, out, sourceFps, options } };
+}

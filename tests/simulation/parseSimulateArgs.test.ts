@@ -1,0 +1,48 @@
+import { describe, expect, it } from 'vitest';
+import { parseSimulateArgs } from '../../src/simulation/parseSimulateArgs';
+import { SimulationError } from '../../src/simulation/SimulationError';
+
+const base = ['--bvh', '../shared/mocap/cmu/29_03.bvh', '--scenario', 'mixed', '--seed', '7', '--out', 'take.skel.jsonl'];
+
+function codeOf(args: string[]): string {
+  try {
+    parseSimulateArgs(args);
+  } catch (error) {
+    expect(error).toBeInstanceOf(SimulationError);
+    expect((error as Error).message).not.toContain('\n');
+    return (error as SimulationError).code;
+  }
+  return 'none';
+}
+
+describe('parseSimulateArgs', () => {
+  it('must parse a full command into simulation options', () => {
+    const parsed = parseSimulateArgs([...base, '--start', '2.5', '--duration=5', '--distance', '3', '--rate', '0.5', '--no-truth', '--fps-override', '60']);
+    expect(parsed).toEqual({
+      kind: 'run',
+      command: {
+        bvh: '../shared/mocap/cmu/29_03.bvh',
+        out: 'take.skel.jsonl',
+        sourceFps: 60,
+        options: { scenario: 'mixed', seed: 7, startSeconds: 2.5, durationSeconds: 5, distanceMetres: 3, rate: 0.5, includeTruth: false, clipName: '29_03' },
+      },
+    });
+  });
+
+  it('must ask for the usage text with --help', () => {
+    expect(parseSimulateArgs(['--help'])).toEqual({ kind: 'help' });
+  });
+
+  it('must reject bad input with stable codes and one-line messages', () => {
+    expect(codeOf(['--scenario', 'mixed', '--seed', '7', '--out', 'x'])).toBe('BAD_OPTION');
+    expect(codeOf(base.map((arg) => (arg === 'mixed' ? 'sideways' : arg)))).toBe('UNKNOWN_SCENARIO');
+    expect(codeOf(base.map((arg) => (arg === '7' ? 'seven' : arg)))).toBe('BAD_SEED');
+    expect(codeOf(base.map((arg) => (arg === '7' ? '-1' : arg)))).toBe('BAD_SEED');
+    expect(codeOf(base.map((arg) => (arg === '7' ? '4294967296' : arg)))).toBe('BAD_SEED');
+    expect(codeOf([...base, '--distance', 'far'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--fps-override', '0'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--colour', 'red'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--seed', '8'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, 'stray'])).toBe('BAD_OPTION');
+  });
+});
