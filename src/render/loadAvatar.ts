@@ -76,7 +76,12 @@ async function readSource(source: AvatarSource, options: LoadAvatarOptions): Pro
     checkAvatarSize(source.size, describe(fileName));
     return { bytes: await source.arrayBuffer(), fileName, resourcePath: '' };
   }
-  const url = new URL(String(source), typeof location === 'undefined' ? undefined : location.href);
+  let url: URL;
+  try {
+    url = new URL(String(source), typeof location === 'undefined' ? undefined : location.href);
+  } catch (error) {
+    throw new AvatarError('LOAD_FAILED', `"${String(source)}" is not a valid avatar URL: ${errorMessage(error)}. Give a full or page-relative address.`, { cause: error });
+  }
   let response: Response;
   try {
     response = await fetch(url, { signal: options.signal });

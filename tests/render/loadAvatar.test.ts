@@ -157,6 +157,7 @@ describe('loadAvatar', () => {
     await expectCode('LOAD_FAILED', truncated, { fileName: 'cut.glb' });
     const missing = await expectCode('LOAD_FAILED', `${base}/missing.vrm`);
     expect(missing.message).toMatch(/404/);
+    await expectCode('LOAD_FAILED', 'no-page-to-resolve-against.glb'); // Node has no location.href
   });
 
   it('must refuse files over the size limit with TOO_LARGE before parsing them', async () => {
