@@ -9,6 +9,8 @@ import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
 import { cmuBvhText } from '../motion/cmuBvh';
 
 const run = promisify(execFile);
+// Each case starts `npx tsx` (about a second before the build itself); the full rebuild takes
+// about 7 s on an idle 2-core machine. The timeouts leave room for a machine busy with other tests.
 /** The repository root, from this file's place in it (tests/tools/). */
 const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 /** The shared motion capture beside the repository, as in a fresh clone on CI. */
@@ -64,17 +66,25 @@ describe('build-segments', () => {
     expect(summary.maxQuantisationErrorDeg).toBeLessThan(0.1);
     expect(summary.out).toBe(outA);
     expect(a.stderr).toMatch(/imported 2 clips/);
-  });
+  }, 60_000);
 
   it('must refuse bad thresholds and a missing folder with a message and exit code 2', async () => {
-    for (const args of [['--g', '0'], ['--T', '1.5'], ['--bvh', join(scratch, 'missing')]]) {
-      const failure = await buildSegments([...args, '--out', join(scratch, 'never.bin')]).then(
-        () => undefined,
-        (error: { code: number; stderr: string }) => error,
-      );
+    const cases = [['--g', '0'], ['--T', '1.5'], ['--bvh', join(scratch, 'missing')]];
+    const failures = await Promise.all(
+      cases.map((args) =>
+        buildSegments([...args, '--out', join(scratch, 'never.bin')]).then(
+          () => undefined,
+          (error: { code: number; stderr: string }) => error,
+        ),
+      ),
+    );
+    for (const failure of failures) {
       expect(failure?.code).toBe(2);
       expect(failure?.stderr).toMatch(/^build-segments: /);
     }
+    expect(failures[0]?.stderr).toMatch(/--g 0: expected a positive number of metres/);
+    expect(failures[1]?.stderr).toMatch(/--T 1.5: expected a whole number of frames ≥ 2/);
+    expect(failures[2]?.stderr).toMatch(/cannot read the motion folder/);
     expect(existsSync(join(scratch, 'never.bin'))).toBe(false);
   });
 
