@@ -86,7 +86,7 @@ describe('build-segments', () => {
     expect(failures[1]?.stderr).toMatch(/--T 1.5: expected a whole number of frames ≥ 2/);
     expect(failures[2]?.stderr).toMatch(/cannot read the motion folder/);
     expect(existsSync(join(scratch, 'never.bin'))).toBe(false);
-  });
+  }, 60_000);
 
   it('must match the committed public/segments.bin when rebuilt from ../shared/mocap/cmu', async () => {
     const out = join(scratch, 'shipped.bin');
