@@ -1,0 +1,113 @@
+import type { WebSocket } from 'ws';
+import { encodeMessage } from '../src/protocol/encodeMessage';
+import type { Role } from '../src/protocol/messages';
+import type { ProtocolErrorCode } from '../src/protocol/protocolErrors';
+import { PROTOCOL_VERSION } from '../src/protocol/protocolLimits';
+import type { Room } from './Room';
+
+/** A closing peer that has not finished the close handshake after this long is terminated, ms. */
+export const CLOSE_GRACE_MS = 2000;
+
+/** Per-connection limits (see BridgeOptions for defaults and units). */
+export interface PeerLimits {
+  /** Bytes buffered for a peer above which new frames are dropped instead of queued. */
+  maxBufferedBytes: number;
+  /** Bad messages within badMessageWindowMs that close the connection. */
+  badMessageLimit: number;
+  badMessageWindowMs: number;
+  /** Sustained messages per second a client may send (token bucket of the same depth). */
+  messageRatePerSecond: number;
+}
+
+/**
+ * One WebSocket connection: its room and role, heartbeat flag, abuse accounting and the
+ * bounded send used for frames. Frames are never queued in the bridge: when more than
+ * maxBufferedBytes wait in the socket already, the new frame is dropped and counted, so a
+ * slow viewer gets the newest frame as soon as it catches up and never grows memory.
+ */
+export class Peer {
+  readonly ws: WebSocket;
+  readonly room: Room;
+  role: Role = 'viewer';
+  helloReceived = false;
+  /** Set by a pong, cleared by each heartbeat ping; still false at the next beat means dead. */
+  alive = true;
+  /** The bridge has started closing this connection; further messages are ignored. */
+  closing = false;
+  framesSent = 0;
+  droppedFrames = 0;
+  /** Largest socket backlog seen right after sending a frame, bytes (bounded by maxBufferedBytes + one frame). */
+  peakBufferedBytes = 0;
+  private readonly limits: PeerLimits;
+  private readonly badMessageTimes: number[] = [];
+  private messageTokens: number;
+  private tokensUpdatedAt: number;
+
+  constructor(ws: WebSocket, room: Room, limits: PeerLimits, now: number) {
+    this.ws = ws;
+    this.room = room;
+    this.limits = limits;
+    this.messageTokens = limits.messageRatePerSecond;
+    this.tokensUpdatedAt = now;
+  }
+
+  /** Sends one serialised frame unless the socket is backed up ('dropped', counted) or no longer open ('closed'). */
+  sendFrame(data: Buffer): 'sent' | 'dropped' | 'closed' {
+    if (this.closing || this.ws.readyState !== this.ws.OPEN) return 'closed';
+    if (this.ws.bufferedAmount > this.limits.maxBufferedBytes) {
+      this.droppedFrames++;
+      return 'dropped';
+    }
+    this.ws.send(data, { binary: false });
+    this.framesSent++;
+    const buffered = this.ws.bufferedAmount;
+    if (buffered > this.peakBufferedBytes) this.peakBufferedBytes = buffered;
+    return 'sent';
+  }
+
+  /** Sends a control message (hello, config, error) unless the socket is backed up. */
+  sendControl(text: string): void {
+    if (this.ws.readyState !== this.ws.OPEN || this.ws.bufferedAmount > this.limits.maxBufferedBytes) return;
+    this.ws.send(text);
+  }
+
+  /** Sends `{type:'error', code, message}`. */
+  sendError(code: ProtocolErrorCode, message: string): void {
+    this.sendControl(encodeMessage({ type: 'error', code, message }));
+  }
+
+  /** Sends the hello describing this peer's role and room. */
+  sendHello(): void {
+    const room = this.room;
+    const info = room.sourceInfo;
+    this.sendControl(encodeMessage({ type: 'hello', protocol: PROTOCOL_VERSION, role: this.role, room: room.name, privacy: room.privacy, fps: info.fps, source: info.source }));
+  }
+
+  /** Starts the close handshake with `code` and `reason`; terminates the socket if the client does not finish it. */
+  close(code: number, reason: string): void {
+    if (this.closing) return;
+    this.closing = true;
+    // A closing peer gets no more frames (and is not counted as dropping them).
+    this.room.viewers.delete(this);
+    this.ws.close(code, reason);
+    setTimeout(() => this.ws.terminate(), CLOSE_GRACE_MS).unref();
+  }
+
+  /** Takes one message from the rate budget; false when the client sends too fast. `now` in ms. */
+  takeMessageToken(now: number): boolean {
+    const rate = this.limits.messageRatePerSecond;
+    this.messageTokens = Math.min(rate, this.messageTokens + ((now - this.tokensUpdatedAt) * rate) / 1000);
+    this.tokensUpdatedAt = now;
+    if (this.messageTokens < 1) return false;
+    this.messageTokens -= 1;
+    return true;
+  }
+
+  /** Counts a bad message; true when badMessageLimit were seen within the window. `now` in ms. */
+  noteBadMessage(now: number): boolean {
+    const times = this.badMessageTimes;
+    times.push(now);
+    if (times.length > this.limits.badMessageLimit) times.shift();
+    return times.length >= this.limits.badMessageLimit && now - times[0] <= this.limits.badMessageWindowMs;
+  }
+}
