@@ -1,0 +1,115 @@
+import { type BackgroundSpec, parseBackground } from '../render/backgrounds';
+import type { Framing } from '../render/cameraFraming';
+import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';
+
+/**
+ * The page's URL options (`location.search`), parsed once at start. Pure: no DOM.
+ *
+ *   server=ws://host:port/ws   bridge WebSocket (default: this page's origin, path /ws)
+ *   room=NAME                  room to watch (default "default")
+ *   bg=transparent|green|room|#rrggbb   background (see src/render/backgrounds.ts)
+ *   ui=0                       hide every control (clean capture; key H toggles)
+ *   mirror=1                   show the avatar mirrored, like a webcam preview
+ *   framing=full|upper         camera framing preset
+ *   privacy=1                  start in privacy mode
+ *   avatar=URL                 avatar file (.vrm, .glb, .gltf); default avatar.glb
+ *   overlay=1, stats=1         start with the skeleton overlay / stats panel shown
+ *
+ * A bad value never stops the page: the default is used and a warning says what is accepted.
+ */
+export interface AppOptions {
+  /** Explicit bridge URL (ws: or wss:), or null for the page's own origin. */
+  readonly server: string | null;
+  readonly room: string;
+  readonly background: BackgroundSpec;
+  readonly ui: boolean;
+  readonly mirror: boolean;
+  readonly framing: Framing;
+  readonly privacy: boolean;
+  /** Avatar URL as given (resolved against the page by the loader), or null for the default. */
+  readonly avatar: string | null;
+  readonly overlay: boolean;
+  readonly stats: boolean;
+  /** One sentence per ignored value, for the message area. */
+  readonly warnings: readonly string[];
+}
+
+/** The avatar shipped in public/, resolved against the page's base URL. */
+export const DEFAULT_AVATAR_URL = 'avatar.glb';
+
+const TRUE_WORDS = new Set(['1', 'true', 'yes', 'on']);
+const FALSE_WORDS = new Set(['0', 'false', 'no', 'off']);
+
+/** Reads a boolean flag; `?flag` alone means true. Unknown words keep the default with a warning. */
+function readFlag(params: URLSearchParams, name: string, fallback: boolean, warnings: string[]): boolean {
+  const raw = params.get(name);
+  if (raw === null) return fallback;
+  const value = raw.trim().toLowerCase();
+  if (value === '' || TRUE_WORDS.has(value)) return true;
+  if (FALSE_WORDS.has(value)) return false;
+  warnings.push(`Ignored ${name}=${raw}: use ${name}=1 or ${name}=0.`);
+  return fallback;
+}
+
+/** Parses `?server=`: ws:// or wss:// URLs only (http(s) is turned into ws(s) for convenience). */
+function readServer(params: URLSearchParams, warnings: string[]): string | null {
+  const raw = params.get('server');
+  if (raw === null || raw.trim() === '') return null;
+  let url: URL;
+  try {
+    url = new URL(raw.trim());
+  } catch {
+    // Not a URL at all: reported to the user, the page's own origin is used instead.
+    warnings.push(`Ignored server=${raw}: not a URL. Use e.g. server=ws://127.0.0.1:8080/ws.`);
+    return null;
+  }
+  if (url.protocol === 'http:' || url.protocol === 'https:') url.protocol = url.protocol === 'http:' ? 'ws:' : 'wss:';
+  if (url.protocol !== 'ws:' && url.protocol !== 'wss:') {
+    warnings.push(`Ignored server=${raw}: the bridge address must start with ws:// or wss://.`);
+    return null;
+  }
+  return url.href;
+}
+
+function readRoom(params: URLSearchParams, warnings: string[]): string {
+  const raw = params.get('room');
+  if (raw === null || raw === '') return DEFAULT_ROOM;
+  if (isValidRoomName(raw)) return raw;
+  warnings.push(`Ignored room=${raw}: room names are 1–64 letters, digits, "_" or "-". Watching room "${DEFAULT_ROOM}".`);
+  return DEFAULT_ROOM;
+}
+
+function readFraming(params: URLSearchParams, warnings: string[]): Framing {
+  const raw = params.get('framing');
+  if (raw === null || raw.trim() === '') return 'full';
+  const value = raw.trim().toLowerCase();
+  if (value === 'full' || value === 'upper') return value;
+  warnings.push(`Ignored framing=${raw}: use framing=full or framing=upper.`);
+  return 'full';
+}
+
+function readAvatar(params: URLSearchParams): string | null {
+  const raw = params.get('avatar');
+  return raw === null || raw.trim() === '' ? null : raw.trim();
+}
+
+/** Parses the page's query string (with or without '?'). Never throws. */
+export function parseAppOptions(search: string): AppOptions {
+  const params = new URLSearchParams(search);
+  const warnings: string[] = [];
+  const background = parseBackground(params);
+  if (background.warning !== null) warnings.push(background.warning);
+  return {
+    server: readServer(params, warnings),
+    room: readRoom(params, warnings),
+    background: background.background,
+    ui: readFlag(params, 'ui', true, warnings),
+    mirror: readFlag(params, 'mirror', false, warnings),
+    framing: readFraming(params, warnings),
+    privacy: readFlag(params, 'privacy', false, warnings),
+    avatar: readAvatar(params),
+    overlay: readFlag(params, 'overlay', false, warnings),
+    stats: readFlag(params, 'stats', false, warnings),
+    warnings,
+  };
+}

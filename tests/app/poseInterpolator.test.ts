@@ -1,0 +1,107 @@
+import { Quaternion, Vector3 } from 'three';
+import { describe, expect, it } from 'vitest';
+import { MAX_BLEND_GAP_MS, PoseInterpolator } from '../../src/app/poseInterpolator';
+import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
+
+function pose(angle: number, x: number): { root: Float32Array; rotations: Float32Array } {
+  const rotations = new Float32Array(BONE_COUNT * 4);
+  const q = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), angle);
+  for (let b = 0; b < BONE_COUNT; b++) q.toArray(rotations, b * 4);
+  return { root: Float32Array.of(x, 1, 0), rotations };
+}
+
+/** Angle of bone b's rotation about y, radians. */
+function yAngle(rotations: Float32Array, b: number): number {
+  return 2 * Math.atan2(rotations[b * 4 + 1], rotations[b * 4 + 3]);
+}
+
+describe('PoseInterpolator', () => {
+  const root = new Float32Array(3);
+  const rotations = new Float32Array(BONE_COUNT * 4);
+
+  it('must report no pose before the first push and leave outputs untouched', () => {
+    const interpolator = new PoseInterpolator();
+    root.fill(7);
+    expect(interpolator.sample(0, root, rotations)).toBe(false);
+    expect(Array.from(root)).toEqual([7, 7, 7]);
+    expect(interpolator.hasPose).toBe(false);
+  });
+
+  it('must show the first pose as it is', () => {
+    const interpolator = new PoseInterpolator();
+    const first = pose(0.4, 0.2);
+    interpolator.push(first.root, first.rotations, 0, 100);
+    expect(interpolator.sample(100, root, rotations)).toBe(true);
+    expect(Array.from(root)).toEqual(Array.from(first.root));
+    expect(Array.from(rotations)).toEqual(Array.from(first.rotations));
+  });
+
+  it('must blend over one sensor interval: lerp root, slerp rotations', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0, 0);
+    const b = pose(0.6, 0.3);
+    interpolator.push(a.root, a.rotations, 0, 1000);
+    interpolator.push(b.root, b.rotations, 33.3, 1033);
+    interpolator.sample(1033, root, rotations);
+    expect(root[0]).toBeCloseTo(0, 6);
+    expect(yAngle(rotations, 5)).toBeCloseTo(0, 5);
+    interpolator.sample(1033 + 33.3 / 2, root, rotations);
+    expect(root[0]).toBeCloseTo(0.15, 5);
+    expect(yAngle(rotations, 5)).toBeCloseTo(0.3, 5);
+    // Unit length is kept (slerp, not a component lerp).
+    expect(Math.hypot(...rotations.subarray(20, 24))).toBeCloseTo(1, 6);
+    interpolator.sample(1033 + 100, root, rotations);
+    expect(root[0]).toBeCloseTo(0.3, 6);
+    expect(yAngle(rotations, 5)).toBeCloseTo(0.6, 5);
+  });
+
+  it('must start a new blend from what is on screen, so an early pose causes no jump', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0, 0);
+    const b = pose(0, 0.3);
+    const c = pose(0, 0.6);
+    interpolator.push(a.root, a.rotations, 0, 0);
+    interpolator.push(b.root, b.rotations, 33, 33);
+    interpolator.sample(49.5, root, rotations);
+    const shown = root[0];
+    interpolator.push(c.root, c.rotations, 66, 49.5);
+    interpolator.sample(49.5, root, rotations);
+    expect(root[0]).toBeCloseTo(shown, 6);
+  });
+
+  it('must take the short way between q and −q', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0.2, 0);
+    const b = pose(0.4, 0);
+    for (let i = 0; i < b.rotations.length; i++) b.rotations[i] = -b.rotations[i];
+    interpolator.push(a.root, a.rotations, 0, 0);
+    interpolator.push(b.root, b.rotations, 30, 30);
+    interpolator.sample(45, root, rotations);
+    const q = new Quaternion().fromArray(rotations, 0);
+    const expected = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), 0.3);
+    expect(Math.abs(q.dot(expected))).toBeCloseTo(1, 6);
+  });
+
+  it('must not blend across a long gap (a stall, a reconnect)', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0, 0);
+    const b = pose(0, 1);
+    interpolator.push(a.root, a.rotations, 0, 0);
+    interpolator.push(b.root, b.rotations, MAX_BLEND_GAP_MS + 1, 300);
+    interpolator.sample(300, root, rotations);
+    expect(root[0]).toBe(1);
+    expect(interpolator.blendFactor(300)).toBe(1);
+  });
+
+  it('must not modify its inputs, and forget everything on reset', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0.5, 0.1);
+    const copy = Float32Array.from(a.rotations);
+    interpolator.push(a.root, a.rotations, 0, 0);
+    interpolator.sample(10, root, rotations);
+    rotations.fill(0);
+    expect(Array.from(a.rotations)).toEqual(Array.from(copy));
+    interpolator.reset();
+    expect(interpolator.hasPose).toBe(false);
+  });
+});
