@@ -10,7 +10,8 @@ import { cmuBvhText } from '../motion/cmuBvh';
 
 const run = promisify(execFile);
 // Each case starts `npx tsx` (about a second before the build itself); the full rebuild takes
-// about 7 s on an idle 2-core machine. The timeouts leave room for a machine busy with other tests.
+// about 7 s on an idle 2-core machine, but more than 60 s was seen while the two cores ran other
+// test suites as well. The timeouts leave room for that.
 /** The repository root, from this file's place in it (tests/tools/). */
 const REPO_ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
 /** The shared motion capture beside the repository, as in a fresh clone on CI. */
@@ -97,5 +98,5 @@ describe('build-segments', () => {
     // stale (the importer, the segmentation or the thresholds changed): run npm run build:segments.
     expect(shipped.byteLength, 'public/segments.bin size differs from a fresh build; run npm run build:segments and commit it').toBe(rebuilt.byteLength);
     expect(shipped.equals(rebuilt), 'public/segments.bin differs from a fresh build; run npm run build:segments and commit it').toBe(true);
-  }, 60_000);
+  }, 180_000);
 });
