@@ -29,6 +29,15 @@ function readBvh(path: string): string {
   }
 }
 
+function writeOutput(out: string, text: string): void {
+  try {
+    mkdirSync(dirname(out), { recursive: true });
+    writeFileSync(out, text);
+  } catch (error) {
+    throw new SimulationError('OUTPUT_FAILED', `--out ${out}: cannot write it (${(error as Error).message}); give a writable path`);
+  }
+}
+
 let command: SimulateCommand;
 try {
   const parsed = parseSimulateArgs(process.argv.slice(2));
@@ -39,8 +48,7 @@ try {
   command = parsed.command;
   const { recording, text } = simulateFromBvh(command, readBvh(resolve(command.bvh)));
   const out = resolve(command.out);
-  mkdirSync(dirname(out), { recursive: true });
-  writeFileSync(out, text);
+  writeOutput(out, text);
   process.stderr.write(`simulate: ${out}: ${Buffer.byteLength(text)} bytes\n${describeRecording(recording)}\n`);
 } catch (error) {
   // Input problems are the user's to fix (exit 2); anything else is a bug and keeps its stack.

@@ -6,8 +6,9 @@
  *   BAD_OPTION        an option is missing, malformed or out of range (distance, rate, fps, ...)
  *   BAD_WINDOW        --start/--duration select no frames of the clip
  *   INPUT_NOT_FOUND   the BVH file does not exist or cannot be read
+ *   OUTPUT_FAILED     the output file cannot be created or written
  */
-export type SimulationErrorCode = 'BAD_SEED' | 'UNKNOWN_SCENARIO' | 'BAD_OPTION' | 'BAD_WINDOW' | 'INPUT_NOT_FOUND';
+export type SimulationErrorCode = 'BAD_SEED' | 'UNKNOWN_SCENARIO' | 'BAD_OPTION' | 'BAD_WINDOW' | 'INPUT_NOT_FOUND' | 'OUTPUT_FAILED';
 
 /** A simulator input that cannot be used; `message` says what is wrong and what to do. */
 export class SimulationError extends Error {

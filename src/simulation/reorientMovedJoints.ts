@@ -1,5 +1,5 @@
 import { Quaternion, Vector3 } from 'three';
-import { SENSOR_INDEX, SENSOR_JOINT_COUNT, type SensorJointName } from '../skeleton/sensorJoints';
+import { SENSOR_INDEX, SENSOR_JOINTS, SENSOR_JOINT_COUNT, type SensorJointName } from '../skeleton/sensorJoints';
 import type { SensorFrameState } from './sensorFrameState';
 
 /**
@@ -19,8 +19,7 @@ const ORIENTATION_BONE_END: Readonly<Partial<Record<SensorJointName, SensorJoint
   rightKnee: 'rightFoot',
 };
 
-const BONE_END: Int8Array = Int8Array.from({ length: SENSOR_JOINT_COUNT }, (_, joint) => {
-  const name = (Object.keys(SENSOR_INDEX) as SensorJointName[]).find((key) => SENSOR_INDEX[key] === joint)!;
+const BONE_END: Int8Array = Int8Array.from(SENSOR_JOINTS, (name) => {
   const end = ORIENTATION_BONE_END[name];
   return end === undefined ? -1 : SENSOR_INDEX[end];
 });
