@@ -14,6 +14,8 @@ export interface BridgeCliOptions {
   port: number;
   maxViewers: number;
   staticRoot?: string;
+  /** Serve no app at all (only the short note at '/'), e.g. after a failed build. */
+  noStatic: boolean;
   allowedOrigins: string[];
   exitOnEnd: boolean;
 }
@@ -33,6 +35,7 @@ export const BRIDGE_USAGE = `Usage: npm run bridge -- [options]      (npm start 
   --port PORT            TCP port (default 8080; 0 picks a free one and prints it)
   --max-viewers N        most connections at once (default 1000)
   --static DIR           directory of the built app (default dist/ when it exists)
+  --no-static            serve no app, only a short note at /
   --allow-origin ORIGIN  also accept browser pages from ORIGIN (repeatable; * accepts any)
   --exit-on-end          exit when the source has no more frames
   --help                 show this text
@@ -80,6 +83,7 @@ export function parseBridgeArgs(argv: readonly string[], env: NodeJS.ProcessEnv 
       port,
       maxViewers,
       staticRoot: values.static,
+      noStatic: values['no-static'] === true,
       allowedOrigins: values['allow-origin'] ?? [],
       exitOnEnd: values['exit-on-end'] === true,
     },
@@ -101,6 +105,7 @@ function parse(argv: readonly string[]) {
       port: { type: 'string' },
       'max-viewers': { type: 'string' },
       static: { type: 'string' },
+      'no-static': { type: 'boolean' },
       'allow-origin': { type: 'string', multiple: true },
       'exit-on-end': { type: 'boolean' },
       help: { type: 'boolean', short: 'h' },

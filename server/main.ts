@@ -30,8 +30,8 @@ export async function runBridgeCli(argv: readonly string[]): Promise<BridgeHandl
   const options = parsed.options;
   const log = stderrLog;
   const distDir = join(repoRoot(), 'dist');
-  const staticRoot = options.staticRoot ?? (existsSync(join(distDir, 'index.html')) ? distDir : null);
-  if (staticRoot === null) log('no built app (dist/index.html); serving a short note at /');
+  const staticRoot = options.noStatic ? null : (options.staticRoot ?? (existsSync(join(distDir, 'index.html')) ? distDir : null));
+  if (staticRoot === null) log(options.noStatic ? 'serving no app (--no-static); a short note at /' : 'no built app (dist/index.html); serving a short note at /');
   if (!LOOPBACK.has(options.host)) log(`listening on ${options.host}: reachable from other machines`);
 
   let handle: BridgeHandle | undefined;

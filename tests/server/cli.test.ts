@@ -5,18 +5,18 @@ describe('parseBridgeArgs', () => {
   it('must give the documented defaults', () => {
     expect(parseBridgeArgs([])).toEqual({
       kind: 'run',
-      options: { source: undefined, loop: true, record: undefined, privacy: false, publishToken: undefined, host: '127.0.0.1', port: 8080, maxViewers: 1000, staticRoot: undefined, allowedOrigins: [], exitOnEnd: false },
+      options: { source: undefined, loop: true, record: undefined, privacy: false, publishToken: undefined, host: '127.0.0.1', port: 8080, maxViewers: 1000, staticRoot: undefined, noStatic: false, allowedOrigins: [], exitOnEnd: false },
     });
   });
 
   it('must read every flag, in both --flag value and --flag=value forms', () => {
     const parsed = parseBridgeArgs([
       '--source=replay:take.skel.jsonl', '--no-loop', '--record', 'out.skel.jsonl', '--privacy', '--publish-token', 'tok', '--host', '0.0.0.0',
-      '--port', '0', '--max-viewers', '5', '--static', 'build', '--allow-origin', 'https://a.example', '--allow-origin=*', '--exit-on-end',
+      '--port', '0', '--max-viewers', '5', '--static', 'build', '--no-static', '--allow-origin', 'https://a.example', '--allow-origin=*', '--exit-on-end',
     ]);
     expect(parsed).toEqual({
       kind: 'run',
-      options: { source: 'replay:take.skel.jsonl', loop: false, record: 'out.skel.jsonl', privacy: true, publishToken: 'tok', host: '0.0.0.0', port: 0, maxViewers: 5, staticRoot: 'build', allowedOrigins: ['https://a.example', '*'], exitOnEnd: true },
+      options: { source: 'replay:take.skel.jsonl', loop: false, record: 'out.skel.jsonl', privacy: true, publishToken: 'tok', host: '0.0.0.0', port: 0, maxViewers: 5, staticRoot: 'build', noStatic: true, allowedOrigins: ['https://a.example', '*'], exitOnEnd: true },
     });
   });
 
