@@ -50,6 +50,11 @@ export class Room {
    * `truth` is dropped by the encoder. Returns how many viewers got it and how many had it dropped for a full backlog.
    */
   broadcast(frame: RecordedFrame, sentAt: number): { sent: number; dropped: number } {
+    if (this.viewers.size === 0) {
+      // Nobody to serialise for; the sequence still counts the frame.
+      this.seq++;
+      return { sent: 0, dropped: 0 };
+    }
     const data = Buffer.from(encodeFrameMessage(this.name, this.seq++, sentAt, frame), 'utf8');
     let sent = 0;
     let dropped = 0;
