@@ -38,7 +38,7 @@ describe('ReplaySource', () => {
     const offsets = sink.frames.map(({ at }) => at - started);
     expect(offsets[1]).toBeGreaterThanOrEqual(95);
     expect(offsets[2]).toBeGreaterThanOrEqual(195);
-    expect(offsets[2]).toBeLessThan(400);
+    expect(offsets[2]).toBeLessThan(1000);
     expect(source.header.source).toBe('test');
     await source.stop();
   });

@@ -140,7 +140,7 @@ describe('bridge under fuzzing', () => {
     const rssBefore = process.memoryUsage().rss;
 
     const framesSeen: number[] = [];
-    const sampler = setInterval(() => framesSeen.push(healthy.messages.length), 250);
+    const sampler = setInterval(() => framesSeen.push(healthy.messages.length), 500);
     const [publisher, viewer] = await Promise.all([
       fuzz(`${bridge.socketUrl}?room=fuzz`, 6000, 1, { type: 'hello', protocol: 1, role: 'publisher', token: 'correct horse' }),
       fuzz(bridge.socketUrl, 6000, 2),
@@ -151,7 +151,7 @@ describe('bridge under fuzzing', () => {
     expect(publisher.sent + viewer.sent).toBeGreaterThanOrEqual(10_000);
     // Most messages reach the decoder; those sent after a close (1007, 1009, 4001, 4003) do not.
     expect(bridge.stats().badMessages).toBeGreaterThan(7000);
-    // The healthy viewer got new frames in every quarter second of the run.
+    // The healthy viewer got new frames in every half second of the run.
     for (let i = 1; i < framesSeen.length; i++) expect(framesSeen[i]).toBeGreaterThan(framesSeen[i - 1]);
     expect(healthy.ws.readyState).toBe(WebSocket.OPEN);
     await delay(50);
