@@ -1,5 +1,6 @@
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
+import { RobustRunningMean } from './reliability/robustRunningMean';
 
 /**
  * Online estimate of the tracked person's bone lengths from the reliable sensor joints.
@@ -7,7 +8,7 @@ import { SENSOR_INDEX } from '../skeleton/sensorJoints';
  * Each measurement is a distance between two sensor joints divided by the same distance on
  * the canonical skeleton (REST_OFFSETS plus the sensor sites of sensorMapping.ts), i.e. a
  * ratio near 1 for a person of canonical size. Left and right limbs are pooled into one
- * measurement. Per measurement:
+ * measurement. Per measurement (RobustRunningMean):
  *   - warm-up: plain mean of the first WARM_UP_SAMPLES plausible ratios (inside
  *     [MIN_RATIO, MAX_RATIO]; a 40 % error is a tracking failure, not a person);
  *   - then a slow exponential moving average (EMA_RATE per frame, ≈ 3 s time constant at
@@ -95,15 +96,23 @@ export class BodyProportions {
   scale = 1;
   /** Frames that contributed at least one measurement. */
   samples = 0;
-  /** [M] current ratio per measurement (valid where `measured` is 1). */
-  readonly ratios: Float64Array = new Float64Array(MEASUREMENT_COUNT);
-  /** [M] 1 once a measurement has finished its warm-up. */
-  readonly measured: Uint8Array = new Uint8Array(MEASUREMENT_COUNT);
-
-  private readonly warmUpSum = new Float64Array(MEASUREMENT_COUNT);
-  private readonly warmUpCount = new Int32Array(MEASUREMENT_COUNT);
-  private readonly rejections = new Int32Array(MEASUREMENT_COUNT);
+  private readonly estimates = new RobustRunningMean(MEASUREMENT_COUNT, {
+    warmUpSamples: WARM_UP_SAMPLES,
+    rate: EMA_RATE,
+    outlierFraction: OUTLIER_FRACTION,
+    restartAfter: RESTART_AFTER,
+  });
   private readonly sortScratch = new Float64Array(MEASUREMENT_COUNT);
+
+  /** [M] current ratio per measurement (valid where `measured` is 1). */
+  get ratios(): Float64Array {
+    return this.estimates.values;
+  }
+
+  /** [M] 1 once a measurement has finished its warm-up. */
+  get measured(): Uint8Array {
+    return this.estimates.ready;
+  }
 
   constructor() {
     this.reset();
@@ -114,11 +123,7 @@ export class BodyProportions {
     this.offsets.set(REST_OFFSETS);
     this.scale = 1;
     this.samples = 0;
-    this.ratios.fill(1);
-    this.measured.fill(0);
-    this.warmUpSum.fill(0);
-    this.warmUpCount.fill(0);
-    this.rejections.fill(0);
+    this.estimates.reset();
   }
 
   /**
@@ -142,40 +147,11 @@ export class BodyProportions {
         }
       }
       if (count === 0) continue;
-      const ratio = sum / count / CANONICAL_LENGTH[m];
-      if (this.addRatio(m, ratio)) changed = true;
+      if (this.estimates.add(m, sum / count / CANONICAL_LENGTH[m], MIN_RATIO, MAX_RATIO)) changed = true;
       contributed = true;
     }
     if (contributed) this.samples++;
     if (changed) this.recompute();
-  }
-
-  /** Feeds one ratio into measurement m; true when its estimate changed. */
-  private addRatio(m: number, ratio: number): boolean {
-    if (this.measured[m] === 0) {
-      if (!(ratio >= MIN_RATIO && ratio <= MAX_RATIO)) return false;
-      this.warmUpSum[m] += ratio;
-      this.warmUpCount[m]++;
-      if (this.warmUpCount[m] < WARM_UP_SAMPLES) return false;
-      this.ratios[m] = this.warmUpSum[m] / this.warmUpCount[m];
-      this.measured[m] = 1;
-      this.rejections[m] = 0;
-      return true;
-    }
-    const estimate = this.ratios[m];
-    if (Math.abs(ratio - estimate) > OUTLIER_FRACTION * estimate) {
-      if (++this.rejections[m] >= RESTART_AFTER) {
-        // Persistently different: the estimate, not the person, is wrong. Measure again.
-        this.measured[m] = 0;
-        this.warmUpSum[m] = 0;
-        this.warmUpCount[m] = 0;
-        this.rejections[m] = 0;
-      }
-      return false;
-    }
-    this.rejections[m] = 0;
-    this.ratios[m] = estimate + EMA_RATE * (ratio - estimate);
-    return true;
   }
 
   /** Median ratio → scale; then every bone's offset from its measurement or the scale. */

@@ -1,0 +1,352 @@
+import { BONE_COUNT, BONE_INDEX, type CanonicalBoneName } from '../../skeleton/canonicalSkeleton';
+import { SENSOR_INDEX, SENSOR_JOINT_COUNT, SENSOR_PARENT, type SensorJointName } from '../../skeleton/sensorJoints';
+import { SENSED_BONES } from '../../skeleton/sensorMapping';
+import type { SegmentDatabase } from '../../database/SegmentDatabase';
+import { BodyProportions } from '../bodyProportions';
+import type { SensorFrame } from '../sensorFrame';
+import type { CanonicalObservation } from '../toCanonical';
+import { bodyCentre } from './bodyMotion';
+import { jointNoiseSigma } from './depthNoise';
+import { boneLengthCue, EDGE_COUNT, EDGE_JOINTS, EdgeLengths } from './boneLengthCue';
+import { boneDirections } from './boneDirections';
+import { continuityCue } from './continuityCue';
+import { buildCoverageDistance, coverageCue } from './coverageCue';
+import { edgeBlame } from './edgeBlame';
+import { hierarchyCue } from './hierarchyCue';
+import { HingeMemory, hingeCue } from './hingeCue';
+import { Hysteresis } from './hysteresis';
+import { interferenceCue, mergedArmCue } from './interferenceCue';
+import { JumpMemory, jumpCue } from './jumpCue';
+import { SwapMemory, swapCue } from './swapCue';
+import { observedLocalRotations } from './localRotations';
+import { DEFAULT_RELIABILITY_OPTIONS, type ReliabilityOptions } from './reliabilityOptions';
+import { reliabilityPriors, type ReliabilityPriors } from './reliabilityPriors';
+import { TRACKING_CANDIDATE, trackingCue } from './trackingCue';
+
+/**
+ * The last frame's result of every cue, for the overlay and the tests. Layouts: [15] per sensor
+ * joint (NiTE2 order), [B] per canonical bone, [E] per length edge (boneLengthCue.ts EDGE_JOINTS).
+ * Scores: 0 = fine, ≥ 1 = the cue fails.
+ */
+export interface ReliabilityCues {
+  /** [15] (a) TRACKING_UNUSABLE / TRACKING_INFERRED / TRACKING_CANDIDATE. */
+  readonly tracking: Uint8Array;
+  /** [B] (b) angular speed of the local rotation over its limit. */
+  readonly speed: Float32Array;
+  /** [B] (b) angular acceleration over its limit. */
+  readonly acceleration: Float32Array;
+  /** [15] (b) displacement relative to the body over its limit; 2 while a jump lasts. */
+  readonly jump: Float32Array;
+  /** [15] (f) 2 while the joint's mirror pair is swapped left/right. */
+  readonly swap: Float32Array;
+  /** [B] (c) distance of the bone direction from the covered cells, in (dilation + 1) cells. */
+  readonly coverage: Float32Array;
+  /** [B] (c) octahedral cell of the bone direction, or −1. */
+  readonly coverageCell: Int16Array;
+  /** [E] (c) edge length outside its band, in tolerances. */
+  readonly length: Float32Array;
+  /** [E] edge score: the larger of its length score and its bone's continuity scores. */
+  readonly edge: Float32Array;
+  /** [15] the edge scores blamed on each joint (edgeBlame.ts). */
+  readonly blame: Float32Array;
+  /** [15] (c) coverage scores of the bones each joint places. */
+  readonly pose: Float32Array;
+  /** [15] (c) the hinge's coverage score on an end joint pulled in by a wrong bend (hingeCue.ts). */
+  readonly hinge: Float32Array;
+  /** [15] (d) capsule radius over distance (≥ 1 = inside the torso or hips). */
+  readonly interference: Float32Array;
+  /** [15] (e) score inherited from the parent. */
+  readonly hierarchy: Float32Array;
+  /** [15] combined score the hysteresis sees (Infinity for an inferred or unusable joint). */
+  readonly score: Float32Array;
+}
+
+/** Joints that define each bone's rotation (for "was this bone trusted last frame"). */
+function definingJoints(bone: number): [number, number] {
+  const name = Object.keys(BONE_INDEX).find((key) => BONE_INDEX[key as CanonicalBoneName] === bone) as CanonicalBoneName;
+  if (name === 'hips') return [SENSOR_INDEX.leftHip, SENSOR_INDEX.rightHip];
+  if (name === 'spine' || name === 'chest' || name === 'upperChest') return [SENSOR_INDEX.torso, SENSOR_INDEX.neck];
+  const sensed = SENSED_BONES.find((entry) => entry.bone === name);
+  return sensed ? [SENSOR_INDEX[sensed.from], SENSOR_INDEX[sensed.to]] : [-1, -1];
+}
+
+function edgeBetween(a: number, b: number): number {
+  for (let e = 0; e < EDGE_COUNT; e++) {
+    const x = EDGE_JOINTS[e * 2];
+    const y = EDGE_JOINTS[e * 2 + 1];
+    if ((x === a && y === b) || (x === b && y === a)) return e;
+  }
+  return -1;
+}
+
+/** [B×2] defining joints per bone (−1 when the sensor never gives the bone). */
+const BONE_JOINTS: Int8Array = Int8Array.from(Array.from({ length: BONE_COUNT }, (_, bone) => definingJoints(bone)).flat());
+
+/** Bones whose continuity counts as evidence on their length edge: the limb bones and the neck. */
+const CONTINUITY_BONES: readonly CanonicalBoneName[] = ['neck', 'leftUpperArm', 'leftLowerArm', 'rightUpperArm', 'rightLowerArm', 'leftUpperLeg', 'leftLowerLeg', 'rightUpperLeg', 'rightLowerLeg'];
+/** [B] the length edge between a bone's defining joints, or −1. */
+const BONE_EDGE_ANY: Int8Array = Int8Array.from({ length: BONE_COUNT }, (_, bone) => (BONE_JOINTS[bone * 2] < 0 ? -1 : edgeBetween(BONE_JOINTS[bone * 2], BONE_JOINTS[bone * 2 + 1])));
+/** [B] the edge a bone's continuity is evidence on, or −1. */
+const BONE_EDGE: Int8Array = Int8Array.from({ length: BONE_COUNT }, (_, bone) => (CONTINUITY_BONES.some((name) => BONE_INDEX[name] === bone) ? BONE_EDGE_ANY[bone] : -1));
+
+/**
+ * Joint an uncovered bone direction blames: the hinge joint of the limb (knee, elbow). A thigh
+ * or upper arm pointing where no one's does has its end misplaced; a shin or forearm bent the
+ * impossible way has an ambiguous knee or elbow (the classic "knee flip" of depth trackers),
+ * while the foot or hand at its end is where the depth image shows it. Trunk bones and the neck
+ * blame nobody: their directions come from several joints, and a held-out person's head tilt is
+ * often outside the database's cells (docs/reliability.md).
+ */
+const COVERAGE_BLAME_NAMES: Partial<Record<CanonicalBoneName, SensorJointName[]>> = {
+  leftUpperArm: ['leftElbow'],
+  rightUpperArm: ['rightElbow'],
+  leftLowerArm: ['leftElbow'],
+  rightLowerArm: ['rightElbow'],
+  leftUpperLeg: ['leftKnee'],
+  rightUpperLeg: ['rightKnee'],
+  leftLowerLeg: ['leftKnee'],
+  rightLowerLeg: ['rightKnee'],
+};
+/** [B×2] joints blamed by an uncovered bone, −1 = none. */
+const COVERAGE_BLAME: Int8Array = Int8Array.from(
+  Array.from({ length: BONE_COUNT }, (_, bone) => {
+    const name = Object.keys(BONE_INDEX).find((key) => BONE_INDEX[key as CanonicalBoneName] === bone) as CanonicalBoneName;
+    const joints = COVERAGE_BLAME_NAMES[name] ?? [];
+    return [joints[0] ? SENSOR_INDEX[joints[0]] : -1, joints[1] ? SENSOR_INDEX[joints[1]] : -1];
+  }).flat(),
+);
+
+/** [B] the trunk bone a limb bone's frame hangs from (chest for arms, hips for legs), or −1. */
+const TRUNK_OF: Int8Array = Int8Array.from({ length: BONE_COUNT }, (_, bone) => {
+  const name = Object.keys(BONE_INDEX).find((key) => BONE_INDEX[key as CanonicalBoneName] === bone) as CanonicalBoneName;
+  if (/(UpperArm|LowerArm)$/.test(name)) return BONE_INDEX.chest;
+  if (/(UpperLeg|LowerLeg)$/.test(name)) return BONE_INDEX.hips;
+  return -1;
+});
+
+/** [15] edge between each joint and its SENSOR_PARENT, or −1. */
+const PARENT_EDGE: Int8Array = Int8Array.from({ length: SENSOR_JOINT_COUNT }, (_, joint) => (SENSOR_PARENT[joint] < 0 ? -1 : edgeBetween(joint, SENSOR_PARENT[joint])));
+
+const LEFT_FOREARM_EDGE = edgeBetween(SENSOR_INDEX.leftElbow, SENSOR_INDEX.leftHand);
+const RIGHT_FOREARM_EDGE = edgeBetween(SENSOR_INDEX.rightElbow, SENSOR_INDEX.rightHand);
+
+/** Score given to joints that are not candidates (inferred or unusable): they can never pass. */
+const NOT_A_CANDIDATE = Infinity;
+
+/**
+ * Per-frame reliability of the 15 sensor joints (method.md §2.2): which sensed joints the output
+ * may take as they are (M_conf). Combines the cues (a)–(f), each in its own file, and keeps the
+ * state they need between frames. It also maintains the person's body proportions (and the
+ * learned edge lengths) from the joints it finds reliable. Allocates nothing per frame.
+ */
+export class ReliabilityEstimator {
+  /** Last frame's cue results. */
+  readonly cues: ReliabilityCues;
+  /** The person's proportions, learned from the reliable joints (shared with the pipeline). */
+  readonly proportions: BodyProportions;
+  /** The options in use. */
+  readonly options: ReliabilityOptions;
+
+  private readonly database: SegmentDatabase;
+  private readonly priors: ReliabilityPriors;
+  private readonly coverageDistance: Uint8Array;
+  private readonly edgeLengths = new EdgeLengths();
+  private readonly jumpMemory = new JumpMemory();
+  private readonly swapMemory = new SwapMemory();
+  private readonly hingeMemory = new HingeMemory();
+  private readonly exchanged = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly returned = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly cleared = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly jumping = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly steady = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly hysteresis = new Hysteresis();
+  private readonly candidate = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly local = new Float32Array(BONE_COUNT * 4);
+  private readonly localValid = new Uint8Array(BONE_COUNT);
+  private readonly trusted = new Uint8Array(BONE_COUNT);
+  private readonly covered = new Uint8Array(BONE_COUNT);
+  private readonly direction = new Float32Array(BONE_COUNT * 3);
+  private readonly previousDirection = new Float32Array(BONE_COUNT * 3);
+  private readonly previousTrusted = new Uint8Array(BONE_COUNT);
+  private readonly omega = new Float32Array(BONE_COUNT * 3);
+  private readonly omegaValid = new Uint8Array(BONE_COUNT);
+  private readonly speedFloor = new Float32Array(BONE_COUNT);
+  private readonly accelerationFloor = new Float32Array(BONE_COUNT);
+  private readonly placement = new Float32Array(SENSOR_JOINT_COUNT);
+  private readonly centre = new Float64Array(3);
+  private readonly previousCentre = new Float64Array(3);
+  private readonly previousPositions = new Float32Array(SENSOR_JOINT_COUNT * 3);
+  private readonly previousCandidate = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly reliableRun = new Int32Array(SENSOR_JOINT_COUNT);
+
+  constructor(database: SegmentDatabase, options: Partial<ReliabilityOptions> = {}, proportions: BodyProportions = new BodyProportions()) {
+    this.database = database;
+    this.options = { ...DEFAULT_RELIABILITY_OPTIONS, ...options };
+    this.proportions = proportions;
+    this.priors = reliabilityPriors(database);
+    this.coverageDistance = buildCoverageDistance(database.coverage, this.options.coverageMinCount);
+    this.cues = {
+      tracking: new Uint8Array(SENSOR_JOINT_COUNT),
+      speed: new Float32Array(BONE_COUNT),
+      acceleration: new Float32Array(BONE_COUNT),
+      jump: new Float32Array(SENSOR_JOINT_COUNT),
+      swap: new Float32Array(SENSOR_JOINT_COUNT),
+      coverage: new Float32Array(BONE_COUNT),
+      coverageCell: new Int16Array(BONE_COUNT),
+      length: new Float32Array(EDGE_COUNT),
+      edge: new Float32Array(EDGE_COUNT),
+      blame: new Float32Array(SENSOR_JOINT_COUNT),
+      pose: new Float32Array(SENSOR_JOINT_COUNT),
+      hinge: new Float32Array(SENSOR_JOINT_COUNT),
+      interference: new Float32Array(SENSOR_JOINT_COUNT),
+      hierarchy: new Float32Array(SENSOR_JOINT_COUNT),
+      score: new Float32Array(SENSOR_JOINT_COUNT),
+    };
+    this.reset();
+  }
+
+  /** Forgets the person and every frame seen (a new user). */
+  reset(): void {
+    this.proportions.reset();
+    this.edgeLengths.reset();
+    this.jumpMemory.reset();
+    this.swapMemory.reset();
+    this.hingeMemory.reset();
+    this.hysteresis.reset();
+    this.previousTrusted.fill(0);
+    this.omegaValid.fill(0);
+    this.previousCandidate.fill(0);
+    this.reliableRun.fill(0);
+  }
+
+  /**
+   * One frame. `frame`: the sensor frame; `observation`: toCanonical(frame, usable, obs) with
+   * usable = present && pc > 0; `dt`: seconds since the previous frame. Returns [15] 1 = reliable
+   * (a view owned by the estimator, valid until the next call).
+   */
+  update(frame: SensorFrame, observation: CanonicalObservation, dt: number): Uint8Array {
+    const o = this.options;
+    const cues = this.cues;
+    const positions = observation.jointPositions;
+    const candidate = this.candidate;
+
+    // (a) tracking state.
+    trackingCue(frame, o.candidateConfidence, cues.tracking);
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) candidate[j] = cues.tracking[j] === TRACKING_CANDIDATE ? 1 : 0;
+    const coreCount = bodyCentre(positions, candidate, this.centre);
+    // Distance from the sensor (canonical z = −sensor z); 2.5 m when no core joint is seen.
+    const depth = coreCount > 0 ? -this.centre[2] : 2.5;
+
+    // Local rotations of the bones whose defining joints are candidates.
+    observedLocalRotations(observation, this.priors.meanLocal, this.local, this.localValid);
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const a = BONE_JOINTS[bone * 2];
+      const b = BONE_JOINTS[bone * 2 + 1];
+      this.trusted[bone] = 0;
+      if (this.localValid[bone] === 1 && a >= 0 && candidate[a] === 1 && candidate[b] === 1) this.trusted[bone] = 1;
+    }
+
+    // (b) continuity of rotations and positions. Noise floors: an end joint off by σ turns a
+    // bone of length L by σ/L radians, per frame (speed) and per frame² (acceleration).
+    const sigma = jointNoiseSigma(depth);
+    const perFrame = dt > 0 ? 1 / dt : this.database.fps;
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const e = BONE_EDGE_ANY[bone];
+      const length = e >= 0 ? this.edgeLengths.current(e, this.proportions.scale) : 0.2 * this.proportions.scale;
+      const angle = sigma / Math.max(0.05, length);
+      this.speedFloor[bone] = o.speedNoiseSigmas * angle * perFrame;
+      this.accelerationFloor[bone] = o.accelerationNoiseSigmas * angle * perFrame * perFrame;
+    }
+    boneDirections(this.local, this.trusted, this.direction);
+    continuityCue(this.direction, this.trusted, this.previousDirection, this.previousTrusted, this.omega, this.omegaValid, dt, {
+      limits: this.database.limits,
+      speedMargin: o.speedMargin,
+      accelerationMargin: o.accelerationMargin,
+      speedFloor: this.speedFloor,
+      accelerationFloor: this.accelerationFloor,
+    }, cues.speed, cues.acceleration);
+    swapCue(positions, this.centre, this.previousPositions, this.previousCentre, candidate, this.previousCandidate, {
+      minimumSeparation: o.swapSeparation,
+      crossedFraction: o.swapCrossedFraction,
+      maxFrames: o.swapMaxFrames,
+    }, this.swapMemory, cues.swap, this.exchanged);
+    jumpCue(positions, this.centre, this.previousPositions, this.previousCentre, candidate, this.reliableRun, this.previousCandidate, this.exchanged, dt, depth, {
+      limits: this.priors.jumpLimits,
+      limitFps: this.database.fps,
+      margin: o.jumpMargin,
+      noiseSigmas: o.jumpNoiseSigmas,
+      absolute: o.jumpAbsolute,
+      returnFraction: o.jumpReturnFraction,
+      maxFrames: o.jumpMaxFrames,
+      referenceFrames: o.jumpReferenceFrames,
+    }, this.jumpMemory, cues.jump, this.returned);
+
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.steady[j] = candidate[j] === 1 && cues.jump[j] < 1 && cues.swap[j] < 1 ? 1 : 0;
+
+    // (c) pose constraints: directions the stored motion shows, and the person's bone lengths.
+    // A limb's direction is only meaningful in a measured trunk frame (not in privacy mode's guess),
+    // and says nothing new when one of its joints has jumped or swapped (that explains it).
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.jumping[j] = cues.jump[j] >= 1 || cues.swap[j] >= 1 ? 1 : 0;
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const a = BONE_JOINTS[bone * 2];
+      const b = BONE_JOINTS[bone * 2 + 1];
+      const explained = a >= 0 && (this.jumping[a] === 1 || this.jumping[b] === 1);
+      this.covered[bone] = this.trusted[bone] === 1 && !explained && (TRUNK_OF[bone] < 0 || this.trusted[TRUNK_OF[bone]] === 1) ? 1 : 0;
+    }
+    coverageCue(this.direction, this.covered, this.coverageDistance, o.coverageDilation, cues.coverage, cues.coverageCell);
+    cues.pose.fill(0);
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const score = cues.coverage[bone];
+      if (score === 0) continue;
+      for (let k = 0; k < 2; k++) {
+        const joint = COVERAGE_BLAME[bone * 2 + k];
+        if (joint >= 0 && score > cues.pose[joint]) cues.pose[joint] = score;
+      }
+    }
+    hingeCue(positions, cues.coverage, this.covered, candidate, o.hingeShortening, this.hingeMemory, cues.hinge);
+    boneLengthCue(positions, candidate, this.edgeLengths, this.proportions.scale, depth, o.lengthTolerance, o.lengthNoiseSigmas, cues.length);
+    for (let e = 0; e < EDGE_COUNT; e++) cues.edge[e] = cues.length[e];
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const e = BONE_EDGE[bone];
+      if (e < 0) continue;
+      cues.edge[e] = Math.max(cues.edge[e], cues.speed[bone], cues.acceleration[bone]);
+    }
+    edgeBlame(EDGE_JOINTS, cues.edge, candidate, this.jumping, cues.blame);
+
+    // (d) interference with the torso and hips (a jumped joint is explained already).
+    interferenceCue(positions, this.steady, this.proportions.scale, o, cues.interference);
+    mergedArmCue(cues.interference, candidate, this.jumping, cues.length[LEFT_FOREARM_EDGE], cues.length[RIGHT_FOREARM_EDGE]);
+
+    // (e) hierarchy: children that moved with a misplaced parent.
+    // Sources for the hierarchy: a parent misplaced WITH its surroundings (a broken bone that is not
+    // a one-joint jump, an arm inside the body). A jump moves one joint alone, and a wrong hinge
+    // angle leaves the end joint where it is, so neither says anything about the child.
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+      this.placement[j] = Math.max(this.jumping[j] === 1 ? 0 : cues.blame[j], cues.interference[j]);
+    }
+    hierarchyCue(this.placement, PARENT_EDGE, cues.length, candidate, cues.hierarchy);
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+      cues.score[j] = candidate[j] === 1 ? Math.max(cues.jump[j], cues.swap[j], cues.blame[j], cues.interference[j], cues.pose[j], cues.hinge[j], cues.hierarchy[j]) : NOT_A_CANDIDATE;
+      this.cleared[j] = this.returned[j] === 1 || this.exchanged[j] === 1 ? 1 : 0;
+    }
+
+    // (f) hysteresis.
+    const reliable = this.hysteresis.update(candidate, cues.score, this.cleared, o);
+
+    // Learn the person from what is reliable; keep this frame for the next one.
+    this.proportions.update(positions, reliable);
+    this.edgeLengths.learn(positions, reliable, this.proportions.scale);
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const a = BONE_JOINTS[bone * 2];
+      const b = BONE_JOINTS[bone * 2 + 1];
+      this.previousTrusted[bone] = this.trusted[bone] === 1 && reliable[a] === 1 && reliable[b] === 1 ? 1 : 0;
+      if (this.previousTrusted[bone] === 0) this.omegaValid[bone] = 0;
+    }
+    this.previousDirection.set(this.direction);
+    this.previousPositions.set(positions);
+    this.previousCentre.set(this.centre);
+    this.previousCandidate.set(candidate);
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.reliableRun[j] = reliable[j] === 1 ? this.reliableRun[j] + 1 : 0;
+    return reliable;
+  }
+}
