@@ -227,6 +227,8 @@ async function runOrchestrator(argv: string[]): Promise<void> {
 
 const workerIndex = process.argv.indexOf('--worker');
 const role = workerIndex >= 0 ? process.argv[workerIndex + 1] : undefined;
+// A worker whose orchestrator is gone (crashed, interrupted) must not linger.
+if (role !== undefined) process.on('disconnect', () => process.exit(0));
 const main = role === 'bridge' ? runBridgeWorker() : role === 'viewers' ? runViewerWorker() : runOrchestrator(process.argv.slice(2));
 main.catch((error: unknown) => {
   log(error instanceof Error ? (error.stack ?? error.message) : String(error));
