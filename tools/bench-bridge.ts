@@ -1,4 +1,6 @@
 import { fork, type ChildProcess } from 'node:child_process';
+import { existsSync, readFileSync } from 'node:fs';
+import { cpus } from 'node:os';
 import { monitorEventLoopDelay, type IntervalHistogram } from 'node:perf_hooks';
 import { fileURLToPath } from 'node:url';
 import { WebSocket } from 'ws';
@@ -62,6 +64,7 @@ async function runViewerWorker(): Promise<void> {
   let recording = false;
   let latencies: number[] = [];
   let gaps = 0;
+  let cpuAtStart = process.cpuUsage();
   const delays = monitorEventLoopDelay({ resolution: 1 });
   delays.enable();
   const T_KEY = Buffer.from('"frame":{"t":');
@@ -102,6 +105,7 @@ async function runViewerWorker(): Promise<void> {
           return process.send?.({ type: 'connected' });
         }
         case 'record':
+          cpuAtStart = process.cpuUsage();
           emitBase = message.emitBase as number;
           latencies = [];
           gaps = 0;
@@ -110,7 +114,7 @@ async function runViewerWorker(): Promise<void> {
           return;
         case 'report':
           recording = false;
-          return process.send?.({ type: 'report', latencies, gaps, loopDelay: loopDelay(delays) });
+          return process.send?.({ type: 'report', latencies, gaps, loopDelay: loopDelay(delays), cpu: process.cpuUsage(cpuAtStart) });
         case 'disconnect':
           await Promise.all(clients.map((ws) => new Promise<void>((resolve) => (ws.readyState === WebSocket.CLOSED ? resolve() : (ws.once('close', () => resolve()), ws.close())))));
           clients = [];
@@ -153,6 +157,15 @@ function percentile(sorted: Float64Array, p: number): number {
   return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))];
 }
 
+/** Busy and total CPU time of the whole machine so far, ms (Linux /proc/stat), or null elsewhere. */
+function machineCpu(): { busy: number; total: number } | null {
+  if (!existsSync('/proc/stat')) return null;
+  const fields = readFileSync('/proc/stat', 'utf8').split('\n')[0].trim().split(/\s+/).slice(1).map(Number);
+  const total = fields.reduce((sum, value) => sum + value, 0);
+  // Fields: user nice system idle iowait irq softirq steal ...; idle + iowait is not busy. Jiffies are 10 ms.
+  return { busy: (total - fields[3] - fields[4]) * 10, total: total * 10 };
+}
+
 const round = (value: number, decimals: number): number => Math.round(value * 10 ** decimals) / 10 ** decimals;
 
 interface LevelResult {
@@ -188,11 +201,13 @@ async function runOrchestrator(argv: string[]): Promise<void> {
     await Promise.all(viewers.map((child, i) => (shares[i] > 0 ? request(child, { type: 'connect', url, count: shares[i] }, 'connected') : undefined)));
     await new Promise((resolve) => setTimeout(resolve, 1000));
     const before = await request(bridge, { type: 'mark' }, 'mark');
+    const machineBefore = machineCpu();
     // The synthetic source's t = 0 on the bridge clock, moved onto each viewer's clock.
     viewers.forEach((child, i) => child.send({ type: 'record', emitBase: (ready.startedAt as number) - bridgeOffset + viewerOffsets[i] }));
     await new Promise((resolve) => setTimeout(resolve, seconds * 1000));
     const reports = await Promise.all(viewers.map((child) => request(child, { type: 'report' }, 'report')));
     const after = await request(bridge, { type: 'mark' }, 'mark');
+    const machineAfter = machineCpu();
     await Promise.all(viewers.map((child) => request(child, { type: 'disconnect' }, 'disconnected')));
 
     const samples = Float64Array.from(reports.flatMap((report) => report.latencies as number[])).sort();
@@ -208,6 +223,14 @@ async function runOrchestrator(argv: string[]): Promise<void> {
     };
     const sendLoop = after.sendLoop as { p50: number; p99: number };
     log(`${level} viewers: bridge work per frame (validate, serialise, send to all) p50 ${sendLoop.p50.toFixed(2)} ms, p99 ${sendLoop.p99.toFixed(2)} ms`);
+    if (machineBefore !== null && machineAfter !== null) {
+      const viewerCpuMs = reports.reduce((sum, report) => sum + ((report.cpu as NodeJS.CpuUsage).user + (report.cpu as NodeJS.CpuUsage).system) / 1000, 0);
+      const busyMs = machineAfter.busy - machineBefore.busy;
+      const capacityMs = machineAfter.total - machineBefore.total;
+      // What the rest of the machine used meanwhile: it competes with the bridge for the cores.
+      const othersPercent = (100 * (busyMs - cpuMs - viewerCpuMs)) / capacityMs;
+      log(`${level} viewers: machine ${cpus().length} cores ${round((100 * busyMs) / capacityMs, 0)}% busy; bridge ${round((100 * cpuMs) / capacityMs, 0)}%, viewer processes ${round((100 * viewerCpuMs) / capacityMs, 0)}%, everything else ${round(Math.max(0, othersPercent), 0)}% of all cores`);
+    }
     log(`${level} viewers: event-loop delay bridge ${delayText(after.loopDelay)}, viewers ${reports.map((report) => delayText(report.loopDelay)).join('; ')}`);
     results[String(level)] = { p50_ms: round(percentile(samples, 50), 3), p99_ms: round(percentile(samples, 99), 3), cpu_percent: round((100 * cpuMs) / wallMs, 1), dropped_frames: dropped };
     log(`${level} viewers: ${samples.length} frames received, p50 ${results[level].p50_ms} ms, p99 ${results[level].p99_ms} ms, max ${round(samples[samples.length - 1] ?? NaN, 3)} ms, bridge CPU ${results[level].cpu_percent}% of one core, dropped ${dropped}, seq gaps seen by viewers ${gaps}`);
