@@ -22,6 +22,7 @@ export interface BridgeCliOptions {
 
 export type CliParseResult = { kind: 'run'; options: BridgeCliOptions } | { kind: 'help' } | { kind: 'error'; message: string };
 
+/** The --help text. */
 export const BRIDGE_USAGE = `Usage: npm run bridge -- [options]      (npm start -- [options] builds the app first)
 
   --source SPEC          replay:FILE | stdin | nite2[:LIBRARY_PATH] | none
