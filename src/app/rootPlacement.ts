@@ -1,21 +1,9 @@
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics } from '../skeleton/forwardKinematics';
 
-/**
- * Where the avatar stands on screen. The worker's root is where the person is in the sensor's
- * room (canonical metres, floor wherever the sensor's height puts it); the avatar should stay in
- * the middle of the frame with its feet on the ground plane y = 0:
- *
- * - Horizontal: the root minus a smoothed root (exponential, HORIZONTAL_TIME_CONSTANT_S), so a
- *   step to the side shows as a step and the avatar then drifts back to the centre.
- * - Vertical: the floor is the lowest foot contact of the pose (ankles and balls of the feet,
- *   each less its rest height) by forward kinematics on the canonical skeleton. The estimate
- *   follows a foot down at once (feet never sink into the ground) and rises slowly
- *   (FLOOR_RISE_TIME_CONSTANT_S), so a jump lifts the avatar off the ground.
- *
- * update() allocates nothing. Layouts: root [3] metres, rotations [B×4] x,y,z,w.
- */
+/** Time constant of the horizontal centring, seconds. */
 export const HORIZONTAL_TIME_CONSTANT_S = 1.5;
+/** Time constant with which the floor estimate rises (a jump, a step up), seconds. */
 export const FLOOR_RISE_TIME_CONSTANT_S = 1.0;
 
 /** Joints that touch the floor when standing: ankles and balls of the feet. */
@@ -30,6 +18,20 @@ const CONTACT_REST_HEIGHT: Float64Array = (() => {
   return Float64Array.from(CONTACT_BONES, (bone) => positions[bone * 3 + 1]);
 })();
 
+/**
+ * Where the avatar stands on screen. The worker's root is where the person is in the sensor's
+ * room (canonical metres, floor wherever the sensor's height puts it); the avatar should stay in
+ * the middle of the frame with its feet on the ground plane y = 0:
+ *
+ * - Horizontal: the root minus a smoothed root (exponential, HORIZONTAL_TIME_CONSTANT_S), so a
+ *   step to the side shows as a step and the avatar then drifts back to the centre.
+ * - Vertical: the floor is the lowest foot contact of the pose (ankles and balls of the feet,
+ *   each less its rest height) by forward kinematics on the canonical skeleton. The estimate
+ *   follows a foot down at once (feet never sink into the ground) and rises slowly
+ *   (FLOOR_RISE_TIME_CONSTANT_S), so a jump lifts the avatar off the ground.
+ *
+ * update() allocates nothing. Layouts: root [3] metres, rotations [B×4] x,y,z,w.
+ */
 export class RootPlacement {
   /** [3] what update() subtracted from the root: smoothed x, floor y, smoothed z (metres). */
   readonly offset = new Float64Array(3);
@@ -60,14 +62,12 @@ export class RootPlacement {
       if (height < contact) contact = height;
     }
     const offset = this.offset;
-    if (!this.started || !(dtSeconds > 0)) {
-      if (!this.started) {
-        offset[0] = root[0];
-        offset[1] = contact;
-        offset[2] = root[2];
-        this.started = true;
-      }
-    } else {
+    if (!this.started) {
+      offset[0] = root[0];
+      offset[1] = contact;
+      offset[2] = root[2];
+      this.started = true;
+    } else if (dtSeconds > 0) {
       const dt = Math.min(dtSeconds, 1);
       const horizontal = 1 - Math.exp(-dt / HORIZONTAL_TIME_CONSTANT_S);
       offset[0] += (root[0] - offset[0]) * horizontal;

@@ -1,0 +1,15 @@
+/**
+ * Start-up milestones as performance marks ("hoten:avatar-ready", …), so the page benchmark
+ * and the browser's performance panel can show where the time to the first posed frame goes.
+ * Each name is marked once per page.
+ */
+export type Milestone = 'scene-ready' | 'avatar-ready' | 'database-loaded' | 'worker-ready' | 'socket-hello' | 'first-frame' | 'first-pose' | 'first-posed-frame';
+
+const marked = new Set<Milestone>();
+
+/** Marks `milestone` the first time it is reached. */
+export function markMilestone(milestone: Milestone): void {
+  if (marked.has(milestone)) return;
+  marked.add(milestone);
+  performance.mark(`hoten:${milestone}`);
+}

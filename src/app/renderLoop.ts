@@ -1,0 +1,146 @@
+import type { Avatar } from '../render/loadAvatar';
+import { CANONICAL_HIPS_HEIGHT } from '../render/retarget';
+import type { AvatarScene } from '../render/scene';
+import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
+import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
+import type { PoseMessage } from '../worker/messages';
+import type { FrameStats } from './frameStats';
+import { markMilestone } from './milestones';
+import type { OverlayLegend } from './overlayLegend';
+import { PoseInterpolator } from './poseInterpolator';
+import { RootPlacement } from './rootPlacement';
+import type { SkeletonOverlay } from './skeletonOverlay';
+
+/**
+ * What came with the newest worker pose besides the pose itself, copied into preallocated
+ * arrays (the message's own buffers are left to the garbage collector).
+ */
+export class PoseDetails {
+  t = 0;
+  segment = -1;
+  /** performance.now() when the sensor frame reached the main thread. */
+  receivedAt = 0;
+  /** The bridge's Date.now() when it sent the frame; NaN when unknown. */
+  sentAt = Number.NaN;
+  /** performance.now() when the pose reached the main thread. */
+  arrivedAt = 0;
+  readonly boneSource = new Uint8Array(BONE_COUNT);
+  readonly jointReliable = new Uint8Array(SENSOR_JOINT_COUNT);
+  /** [15×3] mm, sensor space, NaN for joints not received. */
+  readonly sensorPositions = new Float32Array(SENSOR_JOINT_COUNT * 3);
+}
+
+/** Where the avatar comes from each frame (AvatarSlot). */
+export interface AvatarSource {
+  readonly current: Avatar | null;
+}
+
+/**
+ * The requestAnimationFrame loop: takes worker poses as they arrive, and every display frame
+ * interpolates the newest two, places the avatar (centred, feet on the floor), applies the
+ * pose, updates the overlay and renders. The frame callback allocates nothing.
+ */
+export class RenderLoop {
+  readonly details = new PoseDetails();
+  /** [3] the root given to the avatar on the last posed frame (after placement), canonical metres. */
+  readonly displayedRoot = new Float32Array(3);
+  /** [B×4] the rotations given to the avatar on the last posed frame. */
+  readonly displayedRotations = new Float32Array(BONE_COUNT * 4);
+  readonly placement = new RootPlacement();
+  private readonly interpolator = new PoseInterpolator();
+  private readonly sampledRoot = new Float32Array(3);
+  private readonly scene: AvatarScene;
+  private readonly avatars: AvatarSource;
+  private readonly overlay: SkeletonOverlay;
+  private readonly legend: OverlayLegend;
+  private readonly stats: FrameStats;
+  private overlayVisible = false;
+  private mirror = false;
+  private overlayScale = 1;
+  private handle: number | null = null;
+  private lastFrameAt: number | null = null;
+  private readonly tick = (): void => this.frame();
+
+  constructor(scene: AvatarScene, avatars: AvatarSource, overlay: SkeletonOverlay, legend: OverlayLegend, stats: FrameStats) {
+    this.scene = scene;
+    this.avatars = avatars;
+    this.overlay = overlay;
+    this.legend = legend;
+    this.stats = stats;
+  }
+
+  /** True once a pose was applied to an avatar. */
+  get posed(): boolean {
+    return this.stats.framesPosed > 0;
+  }
+
+  /** A pose from the worker (SynthesisWorkerClient.onPose). */
+  acceptPose(pose: PoseMessage, arrivedAt: number): void {
+    this.interpolator.push(pose.rootPosition, pose.rotations, pose.t, arrivedAt);
+    const details = this.details;
+    details.t = pose.t;
+    details.segment = pose.segment;
+    details.receivedAt = pose.receivedAt;
+    details.sentAt = pose.sentAt ?? Number.NaN;
+    details.arrivedAt = arrivedAt;
+    details.boneSource.set(pose.boneSource.subarray(0, BONE_COUNT));
+    details.jointReliable.set(pose.jointReliable.subarray(0, SENSOR_JOINT_COUNT));
+    details.sensorPositions.set(pose.sensorPositions.subarray(0, SENSOR_JOINT_COUNT * 3));
+    this.stats.notePose(pose.workerMs, pose.sentAt, Date.now());
+  }
+
+  /** A new avatar is on screen: its size sets the overlay's scale. */
+  avatarChanged(avatar: Avatar): void {
+    this.overlayScale = avatar.hipsHeight / CANONICAL_HIPS_HEIGHT;
+    this.overlay.setTransform(this.overlayScale, this.mirror);
+  }
+
+  setOverlayVisible(visible: boolean): void {
+    this.overlayVisible = visible;
+    this.overlay.setVisible(visible);
+  }
+
+  setMirror(mirror: boolean): void {
+    this.mirror = mirror;
+    this.overlay.setTransform(this.overlayScale, mirror);
+  }
+
+  /** Forgets poses and placement (a new connection: the person may stand elsewhere). */
+  resetPose(): void {
+    this.interpolator.reset();
+    this.placement.reset();
+  }
+
+  start(): void {
+    if (this.handle === null) this.handle = requestAnimationFrame(this.tick);
+  }
+
+  stop(): void {
+    if (this.handle !== null) cancelAnimationFrame(this.handle);
+    this.handle = null;
+  }
+
+  private frame(): void {
+    this.handle = requestAnimationFrame(this.tick);
+    const now = performance.now();
+    const dt = this.lastFrameAt === null ? 0 : (now - this.lastFrameAt) / 1000;
+    this.lastFrameAt = now;
+    const avatar = this.avatars.current;
+    let posed = false;
+    if (avatar !== null && this.interpolator.sample(now, this.sampledRoot, this.displayedRotations)) {
+      this.placement.update(this.sampledRoot, this.displayedRotations, dt, this.displayedRoot);
+      avatar.applyPose(this.displayedRoot, this.displayedRotations);
+      posed = true;
+      if (this.overlayVisible) {
+        const d = this.details;
+        this.overlay.update(this.placement.positions, this.placement.worldRotations, this.placement.offset, d.boneSource, d.sensorPositions, d.jointReliable);
+        this.legend.showSegment(d.segment);
+      }
+    }
+    avatar?.update(dt);
+    this.scene.render();
+    const wireAge = Number.isNaN(this.details.sentAt) ? Number.NaN : Date.now() - this.details.sentAt;
+    this.stats.noteFrame(now, performance.now() - now, posed, this.details.receivedAt, wireAge);
+    if (posed) markMilestone('first-posed-frame');
+  }
+}
