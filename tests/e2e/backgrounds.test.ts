@@ -1,0 +1,139 @@
+import { mkdir } from 'node:fs/promises';
+import { join } from 'node:path';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { REPO_ROOT } from './appBuild';
+import { type AppPage, openApp } from './appPage';
+import { waitForText, waitForValue, waitForVisibility } from './browser';
+import { colourDistance, type E2eSession, startSession } from './e2eSession';
+
+/**
+ * Backgrounds for video calls and avatar loading, in a real browser. Each background is
+ * captured into docs/screenshots/ (docs/video-calls.md shows them); the files are rewritten
+ * on every run, from the current build.
+ */
+const SCREENSHOTS = join(REPO_ROOT, 'docs/screenshots');
+
+/** A glTF that parses but has no humanoid skeleton: one mesh-less node. */
+const NOT_HUMANOID_GLTF = JSON.stringify({ asset: { version: '2.0' }, scene: 0, scenes: [{ nodes: [0] }], nodes: [{ name: 'Box' }] });
+
+describe('backgrounds and avatars (browser)', () => {
+  let session: E2eSession;
+  let page: Page;
+
+  beforeAll(async () => {
+    session = await startSession('tests/fixtures/default.skel.jsonl');
+    page = await session.browser.context.newPage();
+    await mkdir(SCREENSHOTS, { recursive: true });
+  }, 120_000);
+
+  afterAll(async () => {
+    await session?.close();
+  });
+
+  /** Opens a clean capture view (?ui=0) with `bg`, waits until the avatar is drawn over it. */
+  async function capture(bg: string): Promise<AppPage> {
+    const app = await openApp(session.browser.context, session.baseUrl, `/?ui=0&bg=${encodeURIComponent(bg)}`, page);
+    await app.waitForPose();
+    await waitForValue(
+      async () => {
+        const joints = await app.joints();
+        const [corner, chest] = await app.pixels([[4, 4], joints.chest!]);
+        return colourDistance(corner, chest) > 30 || corner[3] !== chest[3];
+      },
+      Boolean,
+      10_000,
+      `the avatar drawn over bg=${bg}`,
+    );
+    return app;
+  }
+
+  it('must give transparent pixels outside the avatar with bg=transparent', async () => {
+    const app = await capture('transparent');
+    const joints = await app.joints();
+    const [corner, otherCorner, chest, hips] = await app.pixels([[4, 4], [955, 300], joints.chest!, joints.hips!]);
+    expect(corner[3]).toBe(0);
+    expect(otherCorner[3]).toBe(0);
+    expect(chest[3]).toBe(255);
+    expect(hips[3]).toBe(255);
+    expect(await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor)).toBe('rgba(0, 0, 0, 0)');
+    expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe('rgba(0, 0, 0, 0)');
+    await page.screenshot({ path: join(SCREENSHOTS, 'background-transparent.png'), omitBackground: true });
+    expect(app.problems.consoleErrors).toEqual([]);
+  });
+
+  it('must fill with chroma green for bg=green', async () => {
+    const app = await capture('green');
+    const [corner] = await app.pixels([[4, 4]]);
+    expect(colourDistance(corner, [0x00, 0xb1, 0x40])).toBeLessThan(4);
+    await page.screenshot({ path: join(SCREENSHOTS, 'background-green.png') });
+  });
+
+  it('must fill with the given colour for bg=#rrggbb', async () => {
+    const app = await capture('#336699');
+    const [corner] = await app.pixels([[4, 4]]);
+    expect(colourDistance(corner, [0x33, 0x66, 0x99])).toBeLessThan(4);
+    await page.screenshot({ path: join(SCREENSHOTS, 'background-color.png') });
+  });
+
+  it('must show the room for bg=room', async () => {
+    const app = await capture('room');
+    const [wall, floor] = await app.pixels([[4, 4], [4, 535]]);
+    expect(wall[3]).toBe(255);
+    // Wall and floor are different surfaces.
+    expect(colourDistance(wall, floor)).toBeGreaterThan(5);
+    await page.screenshot({ path: join(SCREENSHOTS, 'background-room.png') });
+  });
+
+  it('must show what failed for a broken avatar URL and keep the default avatar', async () => {
+    const app = await openApp(session.browser.context, session.baseUrl, '/?avatar=/no-such-avatar.glb', page);
+    await app.waitForPose();
+    const state = await app.state();
+    expect(state.avatar).toMatchObject({ status: 'ready', source: 'avatar.glb', kind: 'hoten', lastError: 'LOAD_FAILED' });
+    const text = await waitForText(page, '.message[data-kind="error"]', /Could not use the avatar "no-such-avatar\.glb"/);
+    expect(text).toMatch(/HTTP 404/);
+    expect(text).toMatch(/Showing the default avatar instead/);
+    await waitForVisibility(page, '.message[data-kind="error"]', true);
+  });
+
+  it('must refuse a dropped file that is not a humanoid and keep the current avatar', async () => {
+    const app = await openApp(session.browser.context, session.baseUrl, '/', page);
+    await app.waitForPose();
+    await dropFile(page, 'box.gltf', NOT_HUMANOID_GLTF, 'model/gltf+json');
+    const text = await waitForText(page, '.message[data-kind="error"]', /Could not use the avatar "box\.gltf"/, 10_000);
+    expect(text).toMatch(/The current avatar stays/);
+    const state = await app.state();
+    expect(state.avatar).toMatchObject({ status: 'ready', source: 'avatar.glb', lastError: 'NOT_HUMANOID' });
+    await dropFile(page, 'notes.txt', 'hello', 'text/plain');
+    await waitForText(page, '.message[data-kind="error"]', /\.txt file, which is not supported/, 10_000);
+  });
+
+  it('must load a dropped .glb humanoid', async () => {
+    const app = await openApp(session.browser.context, session.baseUrl, '/', page);
+    await app.waitForPose();
+    await page.evaluate(async () => {
+      const bytes = await (await fetch('/avatar.glb')).arrayBuffer();
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([bytes], 'my-avatar.glb', { type: 'model/gltf-binary' }));
+      window.dispatchEvent(new DragEvent('dragenter', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    });
+    await waitForValue(async () => (await app.state()).avatar.source, (source) => source === 'my-avatar.glb', 10_000, 'the dropped avatar on screen');
+    await waitForVisibility(page, '#drop-zone', false);
+    expect(app.problems.pageErrors).toEqual([]);
+  });
+});
+
+/** Drops a file made of `text` onto the page, as a person dragging it from the desktop would. */
+async function dropFile(page: Page, name: string, text: string, type: string): Promise<void> {
+  await page.evaluate(
+    ([fileName, content, mime]) => {
+      const transfer = new DataTransfer();
+      transfer.items.add(new File([content], fileName, { type: mime }));
+      window.dispatchEvent(new DragEvent('dragenter', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+      window.dispatchEvent(new DragEvent('dragover', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: transfer, bubbles: true, cancelable: true }));
+    },
+    [name, text, type] as const,
+  );
+}
