@@ -1,0 +1,141 @@
+import { spawnSync } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { mkdtemp, rm } from 'node:fs/promises';
+import { createRequire } from 'node:module';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { parseArgs } from 'node:util';
+import { chromium } from 'playwright-core';
+import { startBridge } from '../server/bridge';
+import { createReplaySource } from '../server/sources/ReplaySource';
+import type { HotenDebugHook } from '../src/app/debugHook';
+import { percentileOf } from '../src/app/latencySamples';
+import { REPO_ROOT } from './repoPaths';
+
+/**
+ * npm run bench:page [-- --json] [--seconds 10] [--width 1280 --height 720] [--static DIR]
+ *
+ * The browser app end to end on this machine: builds the app (vite, into a temporary
+ * directory, unless --static names a build), starts the bridge replaying the default fixture,
+ * opens the page in headless chromium and measures, through window.__hoten:
+ *
+ *   first_posed_frame_ms      navigation start → the first display frame that applied a worker pose
+ *   main_thread_ms_per_frame  time in the requestAnimationFrame callback (apply pose + render),
+ *                             mean over `seconds` after a 2 s warm-up
+ *   sensor_to_pose_ms         bridge sentAt → the worker's pose ready on the main thread
+ *                             (Date.now() − sentAt on arrival, same clock), p50 and p99 over the
+ *                             same window; it excludes the wait for the next display frame
+ *
+ * Prints one JSON object on stdout (with --json; otherwise a short table); logs go to stderr.
+ * Targets on localhost: first posed frame < 1.5 s, main thread < 4 ms per frame, p99 < 10 ms.
+ */
+
+const CHROMIUM = '/usr/bin/chromium';
+const CHROMIUM_ARGS = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+const FIXTURE = 'tests/fixtures/default.skel.jsonl';
+const WARM_UP_MS = 2000;
+const FIRST_POSE_TIMEOUT_MS = 60_000;
+
+type HookWindow = Window & { __hoten?: HotenDebugHook };
+
+const log = (line: string): void => void process.stderr.write(`[bench:page] ${line}\n`);
+
+interface BenchResult {
+  first_posed_frame_ms: number;
+  main_thread_ms_per_frame: number;
+  sensor_to_pose_ms: { p50: number; p99: number };
+}
+
+function buildApp(outDir: string): void {
+  const viteBin = join(dirname(createRequire(import.meta.url).resolve('vite/package.json')), 'bin', 'vite.js');
+  log(`building the app into ${outDir} ...`);
+  const result = spawnSync(process.execPath, [viteBin, 'build', '--outDir', outDir, '--emptyOutDir', '--logLevel', 'error'], { cwd: REPO_ROOT, stdio: ['ignore', process.stderr, process.stderr] });
+  if (result.error !== undefined) throw new Error(`vite could not be run: ${result.error.message}`);
+  if (result.status !== 0) throw new Error(`vite build failed (exit ${result.status}); see the output above`);
+}
+
+const round = (value: number, digits = 2): number => Number(value.toFixed(digits));
+
+async function main(): Promise<void> {
+  const { values } = parseArgs({
+    options: {
+      json: { type: 'boolean' },
+      seconds: { type: 'string', default: '10' },
+      width: { type: 'string', default: '1280' },
+      height: { type: 'string', default: '720' },
+      static: { type: 'string' },
+    },
+    strict: true,
+  });
+  const seconds = Number(values.seconds);
+  const width = Number(values.width);
+  const height = Number(values.height);
+  if (!(seconds > 0) || !(width > 0) || !(height > 0)) throw new Error('--seconds, --width and --height must be positive numbers');
+  if (!existsSync(CHROMIUM)) throw new Error(`chromium is missing at ${CHROMIUM}: run \`apt-get install chromium\``);
+
+  const temporary = values.static === undefined ? await mkdtemp(join(tmpdir(), 'hoten-bench-page-')) : null;
+  const staticRoot = values.static === undefined ? join(temporary!, 'dist') : resolve(values.static);
+  const profile = await mkdtemp(join(tmpdir(), 'hoten-bench-profile-'));
+  let cleanup: (() => Promise<void>)[] = [async () => rm(profile, { recursive: true, force: true })];
+  if (temporary !== null) cleanup.push(async () => rm(temporary, { recursive: true, force: true }));
+  try {
+    if (temporary !== null) buildApp(staticRoot);
+    const bridge = await startBridge({ port: 0, staticRoot, source: createReplaySource(join(REPO_ROOT, FIXTURE), { loop: true }), log: (line) => log(`bridge: ${line}`) });
+    cleanup = [() => bridge.close(), ...cleanup];
+    log(`bridge on ${bridge.url}, replaying ${FIXTURE}`);
+    const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS, viewport: { width, height }, deviceScaleFactor: 1 });
+    cleanup = [() => context.close(), ...cleanup];
+    const page = await context.newPage();
+    page.on('console', (message) => {
+      if (message.type() === 'error' || message.type() === 'warning') log(`page ${message.type()}: ${message.text()}`);
+    });
+    page.on('pageerror', (error) => log(`page error: ${error.message}`));
+
+    await page.goto(bridge.url);
+    await page.waitForFunction(() => (window as HookWindow).__hoten?.stats().firstPosedFrameAt != null, undefined, { timeout: FIRST_POSE_TIMEOUT_MS, polling: 50 });
+    const firstPosed = await page.evaluate(() => (window as HookWindow).__hoten!.stats().firstPosedFrameAt!);
+    const marks = await page.evaluate(() => performance.getEntriesByType('mark').filter((mark) => mark.name.startsWith('hoten:')).map((mark) => `${mark.name.slice(6)} ${mark.startTime.toFixed(0)}`));
+    log(`first posed frame ${firstPosed.toFixed(0)} ms after navigation start (ms: ${marks.join(', ')}); warming up ${WARM_UP_MS} ms`);
+    await page.waitForTimeout(WARM_UP_MS);
+
+    const read = () => page.evaluate(() => {
+      const hook = (window as HookWindow).__hoten!;
+      const stats = hook.stats();
+      return { total: stats.mainThreadMsTotal, frames: stats.framesPosed, poses: stats.posesReceived, dropped: stats.droppedFrames, latency: hook.latency() };
+    });
+    const before = await read();
+    log(`measuring for ${seconds} s ...`);
+    await page.waitForTimeout(seconds * 1000);
+    const after = await read();
+    const state = await page.evaluate(() => (window as HookWindow).__hoten!.state());
+
+    const frames = after.frames - before.frames;
+    if (frames <= 0) throw new Error(`no frame was posed during the measurement (connection ${state.connection}, worker ${state.worker})`);
+    // The ring keeps the last 4096 samples (over two minutes at 30 Hz): the new ones are its tail.
+    const latency = after.latency.slice(Math.max(0, after.latency.length - (after.poses - before.poses)));
+    const result: BenchResult = {
+      first_posed_frame_ms: round(firstPosed, 1),
+      main_thread_ms_per_frame: round((after.total - before.total) / frames, 3),
+      sensor_to_pose_ms: { p50: round(percentileOf(latency, 50), 1), p99: round(percentileOf(latency, 99), 1) },
+    };
+    log(`${frames} posed display frames (${(frames / seconds).toFixed(1)} fps), ${after.poses - before.poses} poses, ${after.dropped - before.dropped} frames dropped before the worker; ${width}×${height}, avatar ${state.avatar.source}`);
+    if (values.json === true) {
+      process.stdout.write(`${JSON.stringify(result)}\n`);
+    } else {
+      process.stdout.write(
+        `first posed frame      ${result.first_posed_frame_ms} ms (target < 1500)\n` +
+          `main thread per frame  ${result.main_thread_ms_per_frame} ms (target < 4)\n` +
+          `sensor to pose         p50 ${result.sensor_to_pose_ms.p50} ms, p99 ${result.sensor_to_pose_ms.p99} ms (target p99 < 10)\n`,
+      );
+    }
+  } finally {
+    for (const step of cleanup) {
+      await step().catch((error: unknown) => log(`cleanup: ${error instanceof Error ? error.message : String(error)}`));
+    }
+  }
+}
+
+main().catch((error: unknown) => {
+  log(error instanceof Error ? error.message : String(error));
+  process.exitCode = 1;
+});
