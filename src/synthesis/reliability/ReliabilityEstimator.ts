@@ -10,7 +10,7 @@ import { jointNoiseSigma } from './depthNoise';
 import { boneLengthCue, EDGE_COUNT, EDGE_JOINTS, EdgeLengths } from './boneLengthCue';
 import { boneDirections } from './boneDirections';
 import { continuityCue } from './continuityCue';
-import { buildCoverageDistance, coverageCue } from './coverageCue';
+import { buildCoverageDistance, COVERAGE_CELL_ANGLE, coverageCue } from './coverageCue';
 import { edgeBlame } from './edgeBlame';
 import { hierarchyCue } from './hierarchyCue';
 import { HingeMemory, hingeCue } from './hingeCue';
@@ -165,6 +165,7 @@ export class ReliabilityEstimator {
   private readonly localValid = new Uint8Array(BONE_COUNT);
   private readonly trusted = new Uint8Array(BONE_COUNT);
   private readonly covered = new Uint8Array(BONE_COUNT);
+  private readonly noiseCells = new Float32Array(BONE_COUNT);
   private readonly direction = new Float32Array(BONE_COUNT * 3);
   private readonly previousDirection = new Float32Array(BONE_COUNT * 3);
   private readonly previousTrusted = new Uint8Array(BONE_COUNT);
@@ -293,7 +294,12 @@ export class ReliabilityEstimator {
       const explained = a >= 0 && (this.jumping[a] === 1 || this.jumping[b] === 1);
       this.covered[bone] = this.trusted[bone] === 1 && !explained && (TRUNK_OF[bone] < 0 || this.trusted[TRUNK_OF[bone]] === 1) ? 1 : 0;
     }
-    coverageCue(this.direction, this.covered, this.coverageDistance, o.coverageDilation, cues.coverage, cues.coverageCell);
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      const e = BONE_EDGE_ANY[bone];
+      const length = e >= 0 ? this.edgeLengths.current(e, this.proportions.scale) : 0.2 * this.proportions.scale;
+      this.noiseCells[bone] = (o.coverageNoiseSigmas * sigma * Math.SQRT2) / Math.max(0.05, length) / COVERAGE_CELL_ANGLE;
+    }
+    coverageCue(this.direction, this.covered, this.coverageDistance, o.coverageDilation, this.noiseCells, cues.coverage, cues.coverageCell);
     cues.pose.fill(0);
     for (let bone = 0; bone < BONE_COUNT; bone++) {
       const score = cues.coverage[bone];

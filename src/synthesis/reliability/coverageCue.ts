@@ -78,15 +78,19 @@ export function buildCoverageDistance(coverage: Uint8Array, minCount: number): U
   return distance;
 }
 
+/** Mean angular size of one cell of the 16×16 octahedral grid (4π/256 sr), radians. */
+export const COVERAGE_CELL_ANGLE = Math.sqrt((4 * Math.PI) / (COVERAGE_GRID * COVERAGE_GRID));
+
 /**
  * Writes outScore [B]: distance in cells from the bone's direction to the nearest covered cell
- * divided by (dilation + 1), so ≥ 1 means "not a pose the stored motion shows"; 0 where the
+ * divided by (dilation + noise cells + 1), so ≥ 1 means "not a pose the stored motion shows"; 0 where the
  * bone is not known or the database has no coverage for it. Also writes outCell [B] (the cell,
  * or −1) for the overlay and tests. Allocates nothing.
  *
  * @param direction [B×3] unit bone directions in the parent frames (boneDirections), valid [B]
+ * @param noiseCells [B] extra cells allowed for the sensor noise of each bone's direction
  */
-export function coverageCue(direction: Float32Array, valid: Uint8Array, distance: Uint8Array, dilation: number, outScore: Float32Array, outCell: Int16Array): void {
+export function coverageCue(direction: Float32Array, valid: Uint8Array, distance: Uint8Array, dilation: number, noiseCells: Float32Array, outScore: Float32Array, outCell: Int16Array): void {
   for (let bone = 0; bone < BONE_COUNT; bone++) {
     outScore[bone] = 0;
     outCell[bone] = -1;
@@ -95,6 +99,6 @@ export function coverageCue(direction: Float32Array, valid: Uint8Array, distance
     outCell[bone] = cell;
     const d = distance[bone * CELLS + cell];
     if (d === NO_COVERAGE) continue;
-    outScore[bone] = d / (dilation + 1);
+    outScore[bone] = d / (dilation + noiseCells[bone] + 1);
   }
 }

@@ -42,6 +42,8 @@ export interface ReliabilityOptions {
   coverageMinCount: number;
   /** (c) Also accept directions within this many cells of a covered one (0 = the cell itself). */
   coverageDilation: number;
+  /** (c) Extra coverage cells allowed per σ of the bone direction's noise (σ(z)·√2 / bone length, in cells). */
+  coverageNoiseSigmas: number;
   /** (c) A limb bent the impossible way whose reach shrank by at least this much (m) has its end joint wrong too. */
   hingeShortening: number;
   /** (c) Bone length: relative tolerance (fraction of the expected length). */
@@ -82,6 +84,7 @@ export const DEFAULT_RELIABILITY_OPTIONS: Readonly<ReliabilityOptions> = Object.
   swapMaxFrames: 90,
   coverageMinCount: 1,
   coverageDilation: 1,
+  coverageNoiseSigmas: 1,
   hingeShortening: 0.015,
   lengthTolerance: 0.1,
   lengthNoiseSigmas: 3,

@@ -1,0 +1,20 @@
+/**
+ * Stable codes of evaluation failures (besides RecordingError for a recording that does not
+ * follow the format, and SegmentDatabaseError for a bad database). Callers branch on `code`.
+ *
+ *   NO_TRUTH          a frame's first user has no `truth` (the recording cannot be scored)
+ *   NO_SCORED_FRAMES  the recording has no frame with a user to score
+ *   BAD_ARGUMENT      the command line is wrong (unknown option, no recording given)
+ *   BAD_DATABASE      the --database file cannot be read
+ */
+export type EvaluationErrorCode = 'NO_TRUTH' | 'NO_SCORED_FRAMES' | 'BAD_ARGUMENT' | 'BAD_DATABASE';
+
+/** An evaluation that cannot go on; the message names the file and, where known, the line. */
+export class EvaluationError extends Error {
+  readonly code: EvaluationErrorCode;
+  constructor(code: EvaluationErrorCode, message: string) {
+    super(message);
+    this.name = 'EvaluationError';
+    this.code = code;
+  }
+}

@@ -1,0 +1,126 @@
+import { createHash } from 'node:crypto';
+import { execFile } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { mkdir, readdir, readFile, rename, stat, writeFile } from 'node:fs/promises';
+import { join, resolve } from 'node:path';
+import { promisify } from 'node:util';
+import { importBvh } from '../motion/bvhImport';
+import { formatSimulatedRecording } from '../simulation/formatSimulatedRecording';
+import { simulateRecording } from '../simulation/simulateRecording';
+import type { FillerKind } from '../synthesis/SynthesisPipeline';
+import { evaluateFiles, loadDatabase } from './evaluationCommand';
+import type { EvaluationReport } from './evaluationReport';
+
+/**
+ * The held-out evaluation (`npm run eval:heldout`): the clips of people left out of the
+ * evaluation database, simulated in every failure scenario with fixed seeds, scored by the
+ * evaluation. Everything generated is cached under the cache folder, keyed by a hash of its
+ * inputs (the BVH files, the database and simulator sources), so a second run only evaluates.
+ */
+
+/** Clips held out of the evaluation database (never in it; the eval-* fixtures come from them). */
+export const HELD_OUT_CLIPS: readonly string[] = Object.freeze(['29_03', '14_25', '14_31', '16_15']);
+/** Scenarios scored, in report order. */
+export const HELD_OUT_SCENARIOS: readonly string[] = Object.freeze(['clean', 'occlusion', 'interference', 'backwards-legs', 'jumps', 'swap', 'mixed', 'privacy']);
+/** Longest window simulated per clip, seconds (shorter clips are used whole). */
+export const HELD_OUT_SECONDS = 25;
+/** Seed of clip c in scenario s: fixed, different for every pair. */
+export function heldOutSeed(scenarioIndex: number, clipIndex: number): number {
+  return 1000 + 10 * scenarioIndex + clipIndex;
+}
+
+export interface HeldOutPaths {
+  /** The repository root (tools/build-segments.ts is run from there). */
+  readonly repoRoot: string;
+  /** Folder of the BVH clips. */
+  readonly bvhFolder: string;
+  /** Cache folder (gitignored). */
+  readonly cacheFolder: string;
+}
+
+export interface HeldOutResult {
+  readonly database: string;
+  readonly scenarios: Record<string, EvaluationReport>;
+}
+
+const run = promisify(execFile);
+
+/** Hash of the files the database and the recordings depend on. */
+async function inputsHash(paths: HeldOutPaths): Promise<string> {
+  const hash = createHash('sha256');
+  const sources = ['src/database', 'src/motion', 'src/simulation', 'src/skeleton', 'src/recording'];
+  for (const folder of sources) {
+    const names = (await readdir(resolve(paths.repoRoot, folder))).filter((name) => name.endsWith('.ts')).sort();
+    for (const name of names) hash.update(name).update(await readFile(resolve(paths.repoRoot, folder, name)));
+  }
+  for (const folder of ['src/simulation/failures']) {
+    const names = (await readdir(resolve(paths.repoRoot, folder))).filter((name) => name.endsWith('.ts')).sort();
+    for (const name of names) hash.update(name).update(await readFile(resolve(paths.repoRoot, folder, name)));
+  }
+  const clips = (await readdir(paths.bvhFolder)).filter((name) => name.endsWith('.bvh')).sort();
+  for (const clip of clips) {
+    const info = await stat(join(paths.bvhFolder, clip));
+    hash.update(`${clip}:${info.size}:${info.mtimeMs}`);
+  }
+  hash.update(`${HELD_OUT_SECONDS}`);
+  return hash.digest('hex').slice(0, 16);
+}
+
+/** Writes a file atomically (a crash never leaves half a cached file). */
+async function writeAtomically(file: string, data: string | Uint8Array): Promise<void> {
+  const partial = `${file}.partial`;
+  await writeFile(partial, data);
+  await rename(partial, file);
+}
+
+/** Builds (or reuses) the database without the held-out clips; returns its path. */
+export async function heldOutDatabase(paths: HeldOutPaths, key: string, log: (line: string) => void): Promise<string> {
+  const file = join(paths.cacheFolder, `segments-heldout-${key}.bin`);
+  if (existsSync(file)) {
+    log(`eval:heldout: database ${file} (cached)`);
+    return file;
+  }
+  log(`eval:heldout: building the database without ${HELD_OUT_CLIPS.join(', ')}`);
+  const partial = `${file}.partial.bin`;
+  await run(process.execPath, [resolve(paths.repoRoot, 'node_modules/tsx/dist/cli.mjs'), resolve(paths.repoRoot, 'tools/build-segments.ts'), '--bvh', paths.bvhFolder, '--exclude', HELD_OUT_CLIPS.join(','), '--out', partial, '--json'], {
+    cwd: paths.repoRoot,
+    maxBuffer: 16 * 1024 * 1024,
+  });
+  await rename(partial, file);
+  return file;
+}
+
+/** Simulates (or reuses) every held-out clip in one scenario; returns the recording paths. */
+export async function heldOutRecordings(paths: HeldOutPaths, key: string, scenario: string, log: (line: string) => void): Promise<string[]> {
+  const scenarioIndex = HELD_OUT_SCENARIOS.indexOf(scenario);
+  const folder = join(paths.cacheFolder, `heldout-${key}`);
+  await mkdir(folder, { recursive: true });
+  const files: string[] = [];
+  for (let c = 0; c < HELD_OUT_CLIPS.length; c++) {
+    const clipName = HELD_OUT_CLIPS[c];
+    const seed = heldOutSeed(scenarioIndex, c);
+    const file = join(folder, `${scenario}-${clipName}-${seed}.skel.jsonl`);
+    files.push(file);
+    if (existsSync(file)) continue;
+    log(`eval:heldout: simulating ${clipName} (${scenario}, seed ${seed})`);
+    const { clip } = importBvh(await readFile(join(paths.bvhFolder, `${clipName}.bvh`), 'utf8'), { name: clipName, fps: 30 });
+    const seconds = Math.min(HELD_OUT_SECONDS, (clip.frames - 1) / clip.fps);
+    const recording = simulateRecording(clip, { scenario, seed, durationSeconds: seconds, clipName });
+    await writeAtomically(file, formatSimulatedRecording(recording));
+  }
+  return files;
+}
+
+/** The whole held-out evaluation. */
+export async function runHeldOut(paths: HeldOutPaths, filler: FillerKind, log: (line: string) => void): Promise<HeldOutResult> {
+  await mkdir(paths.cacheFolder, { recursive: true });
+  const key = await inputsHash(paths);
+  const databaseFile = await heldOutDatabase(paths, key, log);
+  const database = await loadDatabase(databaseFile);
+  const scenarios: Record<string, EvaluationReport> = {};
+  for (const scenario of HELD_OUT_SCENARIOS) {
+    const files = await heldOutRecordings(paths, key, scenario, log);
+    scenarios[scenario] = await evaluateFiles(files, database, filler, log);
+  }
+  return { database: databaseFile, scenarios };
+}
