@@ -139,7 +139,7 @@ function fillContacts(clip: CanonicalClip, base: number, contacts: Uint8Array): 
 }
 
 /** Boxes over SEGMENTS_PER_BOX consecutive segments of the (decoded, w ≥ 0) mean rotations. */
-function segmentBoxes(segmentMeans: Uint8Array, segmentCount: number): Float32Array {
+export function segmentBoxes(segmentMeans: Uint8Array, segmentCount: number): Float32Array {
   const boxes = Math.ceil(segmentCount / SEGMENTS_PER_BOX);
   const out = new Float32Array(boxes * BONE_COUNT * 8);
   const q = new Float32Array(4);

@@ -9,7 +9,7 @@ export function quaternionToScaledAxis(q: ArrayLike<number>, qOffset: number, ou
   if (w < 0) {
     x = -x; y = -y; z = -z; w = -w;
   }
-  const sinHalf = Math.hypot(x, y, z);
+  const sinHalf = Math.sqrt(x * x + y * y + z * z);
   if (sinHalf < 1e-9) {
     // Small angle: angle·axis ≈ 2·(x, y, z).
     out[outOffset] = 2 * x;
@@ -27,13 +27,13 @@ export function quaternionToScaledAxis(q: ArrayLike<number>, qOffset: number, ou
 /** Writes the unit quaternion of the rotation vector v into out[outOffset..+3]. */
 export function scaledAxisToQuaternion(v: ArrayLike<number>, vOffset: number, out: Float32Array | Float64Array, outOffset: number): void {
   const x = v[vOffset], y = v[vOffset + 1], z = v[vOffset + 2];
-  const angle = Math.hypot(x, y, z);
+  const angle = Math.sqrt(x * x + y * y + z * z);
   if (angle < 1e-9) {
     out[outOffset] = x / 2;
     out[outOffset + 1] = y / 2;
     out[outOffset + 2] = z / 2;
     out[outOffset + 3] = 1;
-    const norm = Math.hypot(out[outOffset], out[outOffset + 1], out[outOffset + 2], 1);
+    const norm = Math.sqrt(out[outOffset] * out[outOffset] + out[outOffset + 1] * out[outOffset + 1] + out[outOffset + 2] * out[outOffset + 2] + 1 * 1);
     for (let i = 0; i < 4; i++) out[outOffset + i] /= norm;
     return;
   }

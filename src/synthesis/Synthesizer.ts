@@ -29,6 +29,11 @@ const SENSOR_KEY = -2;
 const ORIGIN: readonly number[] = [0, 0, 0];
 const NO_KEY = -1;
 
+/** Copies `count` quaternions between flat arrays (no subarray views: they allocate). */
+function copyRotations(from: Float32Array, fromOffset: number, to: Float32Array, toOffset: number, count: number): void {
+  for (let i = 0; i < count * 4; i++) to[toOffset + i] = from[fromOffset + i];
+}
+
 const SENSABLE = Uint8Array.from({ length: BONE_COUNT }, (_, bone) => (SENSED_BONES.some((sensed) => BONE_INDEX[sensed.bone] === bone) ? 1 : 0));
 
 /**
@@ -184,7 +189,7 @@ export class Synthesizer {
     if (bones === 0) {
       // Nothing reliable: look for segments like the pose we show now.
       if (this.historyCount > 0) {
-        this.query.set(this.history.subarray(0, BONE_COUNT * 4));
+        copyRotations(this.history, 0, this.query, 0, BONE_COUNT);
         this.mask.fill(1);
       } else {
         this.query.fill(0);
@@ -220,10 +225,10 @@ export class Synthesizer {
       const o = b * 4;
       const key = sensed[b] ? SENSOR_KEY : this.segment;
       if (sensed[b]) {
-        if (parent < 0) this.target.set(observation.worldRotations.subarray(o, o + 4), o);
+        if (parent < 0) copyRotations(observation.worldRotations, o, this.target, o, 1);
         else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.target, o);
       } else {
-        this.target.set(this.databaseLocal.subarray(o, o + 4), o);
+        copyRotations(this.databaseLocal, o, this.target, o, 1);
       }
       const switched = key !== this.sourceKey[b] || (key !== SENSOR_KEY && !continuous);
       if (switched && this.steps > 0) {
@@ -255,12 +260,12 @@ export class Synthesizer {
         decayOffset(this.offsets, this.offsetVelocities, b * 3, 3, halfLife, dt);
       }
       this.sourceKey[b] = key;
-      this.previousTarget.set(this.target.subarray(o, o + 4), o);
-      this.previousOutput.set(this.rotations.subarray(o, o + 4), o);
+      copyRotations(this.target, o, this.previousTarget, o, 1);
+      copyRotations(this.rotations, o, this.previousOutput, o, 1);
       // Output = exp(offset) · target.
       scaledAxisToQuaternion(this.offsets, b * 3, s, 0);
       multiplyQuaternionsFlat(s, 0, this.target, o, this.rotations, o);
-      if (parent < 0) this.world.set(this.rotations.subarray(o, o + 4), o);
+      if (parent < 0) copyRotations(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
     }
     this.outputHeading = headingOf(this.world, hips * 4);
@@ -358,7 +363,7 @@ export class Synthesizer {
     const size = BONE_COUNT * 4;
     this.history.copyWithin(size, 0, (CONNECTION_HISTORY - 1) * size);
     const world = this.world;
-    world.set(this.rotations.subarray(0, 4), 0);
+    copyRotations(this.rotations, 0, world, 0, 1);
     for (let b = 1; b < BONE_COUNT; b++) multiplyQuaternionsFlat(world, BONE_PARENT[b] * 4, this.rotations, b * 4, world, b * 4);
     const heading = headingOf(this.world, BONE_INDEX.hips * 4);
     for (let b = 0; b < BONE_COUNT; b++) removeHeading(this.world, b * 4, heading, this.history, b * 4);

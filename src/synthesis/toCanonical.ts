@@ -78,6 +78,11 @@ function parentOf(out: CanonicalObservation, bone: number, target: Quaternion): 
   return out.boneSensed[bone] ? target.fromArray(out.worldRotations as unknown as number[], bone * 4) : target.copy(upperRotation);
 }
 
+/** A joint the caller lets us use and that the sensor tracks (module-level: no closure per frame). */
+function usable(frame: SensorFrame, use: Uint8Array, index: number): boolean {
+  return use[index] === 1 && frame.confidences[index] > 0;
+}
+
 function smoothstep(edge0: number, edge1: number, x: number): number {
   const t = Math.min(1, Math.max(0, (x - edge0) / (edge1 - edge0)));
   return t * t * (3 - 2 * t);
@@ -117,13 +122,13 @@ function limbRotation(parent: Quaternion, bone: number, direction: Vector3, chil
   // The child's direction in this bone's frame decides the twist.
   c.copy(child).applyQuaternion(inverse.copy(target).invert());
   if (axis === 'arm') {
-    const bend = Math.hypot(c.y, c.z);
+    const bend = Math.sqrt(c.y * c.y + c.z * c.z);
     const weight = smoothstep(STRAIGHT_LIMB, BENT_LIMB, bend);
     if (weight === 0) return;
     const angle = (ELBOW_BEND_ANGLE - Math.atan2(c.y, c.z)) * weight;
     twist.setFromAxisAngle(a.set(1, 0, 0), wrapAngle(angle));
   } else {
-    const bend = Math.hypot(c.x, c.z);
+    const bend = Math.sqrt(c.x * c.x + c.z * c.z);
     // Only a knee that bends backwards (child toward −z) defines the thigh's twist.
     const chi = Math.atan2(c.x, -c.z);
     if (Math.abs(chi) > Math.PI / 2) return;
@@ -148,14 +153,12 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
   out.rootSensed = false;
   out.headingSensed = false;
   for (let j = 0; j < SENSOR_JOINT_COUNT; j++) sensorToCanonicalPosition(frame.positions, j * 3, out.jointPositions, j * 3);
-  const has = (index: number) => use[index] === 1 && frame.confidences[index] > 0;
-
   // Hips: the hip line gives x; torso (or neck) above the hips' midpoint gives up.
   let hipsKnown = false;
-  if (has(J.leftHip) && has(J.rightHip) && (has(J.torso) || has(J.neck))) {
+  if (usable(frame, use, J.leftHip) && usable(frame, use, J.rightHip) && (usable(frame, use, J.torso) || usable(frame, use, J.neck))) {
     joint(out, J.leftHip, a).sub(joint(out, J.rightHip, b));
     const midHip = joint(out, J.leftHip, c).add(joint(out, J.rightHip, b)).multiplyScalar(0.5);
-    const top = joint(out, has(J.torso) ? J.torso : J.neck, b).sub(midHip);
+    const top = joint(out, usable(frame, use, J.torso) ? J.torso : J.neck, b).sub(midHip);
     if (frameRotation(a, top, hipsRotation)) {
       hipsKnown = true;
       store(out, B.hips, hipsRotation);
@@ -170,13 +173,13 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
 
   // Upper body: the shoulder line gives x; neck above the torso (or the hips) gives up.
   let upperKnown = false;
-  if (has(J.leftShoulder) && has(J.rightShoulder)) {
+  if (usable(frame, use, J.leftShoulder) && usable(frame, use, J.rightShoulder)) {
     joint(out, J.leftShoulder, a).sub(joint(out, J.rightShoulder, b));
     let upKnown = false;
-    if (has(J.neck) && has(J.torso)) {
+    if (usable(frame, use, J.neck) && usable(frame, use, J.torso)) {
       joint(out, J.neck, b).sub(joint(out, J.torso, c));
       upKnown = true;
-    } else if (has(J.neck) && hipsKnown) {
+    } else if (usable(frame, use, J.neck) && hipsKnown) {
       b.copy(joint(out, J.neck, b)).sub(c.fromArray(out.rootPosition as unknown as number[]));
       upKnown = true;
     } else {
@@ -202,7 +205,7 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
   }
 
   // Neck and head: the neck bone points at the head; the head turns with its own orientation.
-  if (upperKnown && has(J.neck) && has(J.head)) {
+  if (upperKnown && usable(frame, use, J.neck) && usable(frame, use, J.head)) {
     joint(out, J.head, a).sub(joint(out, J.neck, b));
     if (a.lengthSq() > 1e-8) {
       limbRotation(upperRotation, B.neck, a.normalize(), null, 'arm', swing);
@@ -216,9 +219,9 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
     }
   }
 
-  if (upperKnown && has(J.neck)) {
-    clavicle(out, B.leftShoulder, J.leftShoulder, has(J.leftShoulder));
-    clavicle(out, B.rightShoulder, J.rightShoulder, has(J.rightShoulder));
+  if (upperKnown && usable(frame, use, J.neck)) {
+    clavicle(out, B.leftShoulder, J.leftShoulder, usable(frame, use, J.leftShoulder));
+    clavicle(out, B.rightShoulder, J.rightShoulder, usable(frame, use, J.rightShoulder));
   }
   if (upperKnown) {
     limb(frame, use, out, parentOf(out, B.leftShoulder, leftClavicle), B.leftUpperArm, B.leftLowerArm, J.leftShoulder, J.leftElbow, J.leftHand, 'arm');
@@ -268,12 +271,11 @@ function limb(
   end: number,
   axis: 'arm' | 'leg',
 ): void {
-  const has = (index: number) => use[index] === 1 && frame.confidences[index] > 0;
-  if (!has(root) || !has(middle)) return;
+  if (!usable(frame, use, root) || !usable(frame, use, middle)) return;
   joint(out, middle, upperDirection).sub(joint(out, root, a));
   if (upperDirection.lengthSq() < 1e-8) return;
   upperDirection.normalize();
-  const endKnown = has(end);
+  const endKnown = usable(frame, use, end);
   if (endKnown) {
     joint(out, end, lowerDirection).sub(joint(out, middle, a));
     if (lowerDirection.lengthSq() < 1e-8) return;
