@@ -1,0 +1,151 @@
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { describe, expect, it, vi } from 'vitest';
+import { SynthesisWorkerHandler } from '../../src/worker/synthesisWorkerHandler';
+import type { WorkerReply } from '../../src/worker/messages';
+import { parseRecordingText } from '../../src/recording/parseRecordingLine';
+import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
+
+const databaseFile = fileURLToPath(new URL('../../public/segments.bin', import.meta.url));
+const recording = parseRecordingText(readFileSync(fileURLToPath(new URL('../fixtures/eval-mixed.skel.jsonl', import.meta.url)), 'utf8'));
+
+function databaseBuffer(): ArrayBuffer {
+  const bytes = readFileSync(databaseFile);
+  return bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
+}
+
+function harness() {
+  const replies: { reply: WorkerReply; transfer?: Transferable[] }[] = [];
+  const handler = new SynthesisWorkerHandler((reply, transfer) => replies.push({ reply, transfer }));
+  return { handler, replies, last: () => replies[replies.length - 1].reply };
+}
+
+function frameMessage(id: number, index = 0) {
+  const frame = recording.frames[index];
+  // The worker must never read truth: send the user without it.
+  const { truth: _truth, ...user } = frame.users[0];
+  return { type: 'frame' as const, id, t: frame.t, user, receivedAt: 1, sentAt: 2 };
+}
+
+describe('SynthesisWorkerHandler', () => {
+  it('must answer init with the database size', () => {
+    const { handler, last } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    const reply = last();
+    expect(reply.type).toBe('ready');
+    if (reply.type !== 'ready') return;
+    expect(reply.id).toBe(1);
+    expect(reply.frames).toBe(19764);
+    expect(reply.segments).toBeGreaterThan(1000);
+  });
+
+  it('must reject a database that is not an ArrayBuffer or is corrupt, with BAD_DATABASE', () => {
+    const { handler, replies } = harness();
+    handler.handle({ type: 'init', id: 1, database: 'segments.bin' });
+    const garbled = databaseBuffer();
+    new Uint8Array(garbled).set([0x58, 0x58], 0);
+    handler.handle({ type: 'init', id: 2, database: garbled });
+    expect(replies.map((r) => r.reply)).toMatchObject([
+      { type: 'error', id: 1, code: 'BAD_DATABASE' },
+      { type: 'error', id: 2, code: 'BAD_DATABASE', message: expect.stringContaining('HOTENSEG') },
+    ]);
+  });
+
+  it('must refuse frames and config before init with NOT_READY', () => {
+    const { handler, replies } = harness();
+    handler.handle(frameMessage(5));
+    handler.handle({ type: 'config', id: 6, config: { k: 4 } });
+    expect(replies.map((r) => r.reply)).toMatchObject([
+      { type: 'error', id: 5, code: 'NOT_READY' },
+      { type: 'error', id: 6, code: 'NOT_READY' },
+    ]);
+  });
+
+  it('must answer each frame with a pose and transfer its buffers', () => {
+    const { handler, replies } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    for (let i = 0; i < 10; i++) handler.handle(frameMessage(10 + i, i));
+    const poses = replies.slice(1);
+    expect(poses).toHaveLength(10);
+    for (const [i, { reply, transfer }] of poses.entries()) {
+      expect(reply.type).toBe('pose');
+      if (reply.type !== 'pose') continue;
+      expect(reply.id).toBe(10 + i);
+      expect(reply.t).toBe(recording.frames[i].t);
+      expect(reply.sentAt).toBe(2);
+      expect(reply.rotations).toHaveLength(BONE_COUNT * 4);
+      expect(reply.rootPosition).toHaveLength(3);
+      expect(reply.boneSource).toHaveLength(BONE_COUNT);
+      expect(reply.sensorPositions).toHaveLength(45);
+      expect(reply.jointReliable).toHaveLength(15);
+      expect(Array.from(reply.rotations).every(Number.isFinite)).toBe(true);
+      expect(transfer).toContain(reply.rotations.buffer);
+      expect(reply.workerMs).toBeGreaterThanOrEqual(0);
+    }
+  });
+
+  it('must answer a bad frame with BAD_FRAME and keep serving', () => {
+    const { handler, replies } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    const bad = frameMessage(2);
+    handler.handle({ ...bad, user: { ...bad.user, joints: bad.user.joints.slice(0, 3) } });
+    handler.handle({ ...bad, id: 3, user: { ...bad.user, joints: bad.user.joints.map((j, i) => (i === 4 ? [1, 2, 'x'] : j)) } });
+    handler.handle({ ...frameMessage(4), t: Number.NaN });
+    handler.handle(frameMessage(5));
+    expect(replies.slice(1).map((r) => r.reply)).toMatchObject([
+      { type: 'error', id: 2, code: 'BAD_FRAME', message: expect.stringContaining('15 entries') },
+      { type: 'error', id: 3, code: 'BAD_FRAME', message: expect.stringContaining('joints[4]') },
+      { type: 'error', id: 4, code: 'BAD_FRAME' },
+      { type: 'pose', id: 5 },
+    ]);
+  });
+
+  it('must accept a frame without a user (nobody tracked)', () => {
+    const { handler, last } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    handler.handle({ type: 'frame', id: 2, t: 0, user: null, receivedAt: 0 });
+    expect(last()).toMatchObject({ type: 'pose', id: 2 });
+  });
+
+  it('must validate config and say which key is wrong', () => {
+    const { handler, replies } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer(), config: { privacy: true } });
+    handler.handle({ type: 'config', id: 2, config: { k: 0 } });
+    handler.handle({ type: 'config', id: 3, config: { speed: 2 } });
+    handler.handle({ type: 'config', id: 4, config: { halfLife: 0.2, k: 5, privacy: false } });
+    handler.handle({ type: 'config', id: 5, config: 'fast' });
+    expect(replies.map((r) => r.reply)).toMatchObject([
+      { type: 'ready', id: 1 },
+      { type: 'error', id: 2, code: 'BAD_MESSAGE', message: expect.stringContaining('config.k') },
+      { type: 'error', id: 3, code: 'BAD_MESSAGE', message: expect.stringContaining('speed') },
+      { type: 'error', id: 5, code: 'BAD_MESSAGE' },
+    ]);
+  });
+
+  it('must answer unknown messages with BAD_MESSAGE and log them', () => {
+    const warn = vi.spyOn(console, 'warn').mockImplementation(() => undefined);
+    const { handler, replies } = harness();
+    handler.handle({ type: 'teleport', id: 9 });
+    handler.handle('hello');
+    handler.handle({ type: 'frame' });
+    expect(replies.map((r) => r.reply)).toMatchObject([
+      { type: 'error', id: 9, code: 'BAD_MESSAGE', message: expect.stringContaining('teleport') },
+      { type: 'error', id: -1, code: 'BAD_MESSAGE' },
+      { type: 'error', id: -1, code: 'BAD_MESSAGE' },
+    ]);
+    expect(warn).toHaveBeenCalledTimes(1);
+    warn.mockRestore();
+  });
+
+  it('must dispose and then refuse frames', () => {
+    const { handler, replies } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    handler.handle({ type: 'dispose', id: 2 });
+    handler.handle(frameMessage(3));
+    expect(replies.map((r) => r.reply)).toMatchObject([
+      { type: 'ready', id: 1 },
+      { type: 'disposed', id: 2 },
+      { type: 'error', id: 3, code: 'NOT_READY' },
+    ]);
+  });
+});
