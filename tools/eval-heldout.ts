@@ -5,7 +5,8 @@
  * backwards-legs, jumps, swap, mixed, privacy; fixed seeds; up to 25 s each), runs the
  * evaluation on each scenario's recordings and prints a per-scenario table. Everything
  * generated is cached in node_modules/.cache/hoten/. With --json: one object
- * {"database": FILE, "scenarios": {name: {synthesis, raw, hold, rest}}, "recordings": {name: [...]}}
+ * {"database": FILE, "scenarios": {name: {synthesis, raw, hold, rest}}, "reliabilityMs": {name: {median, p99}},
+ *  "recordings": {name: [{file, frames}]}}
  * on stdout; progress on stderr.
  */
 import { resolve } from 'node:path';
@@ -47,9 +48,9 @@ try {
       scenarios[name] = report.methods;
       recordings[name] = report.perRecording.map((recording) => ({ file: recording.file, frames: recording.frames }));
     }
-    process.stdout.write(JSON.stringify({ database: result.database, scenarios, recordings }) + '\n');
+    process.stdout.write(JSON.stringify({ database: result.database, scenarios, reliabilityMs: result.reliabilityMs, recordings }) + '\n');
   } else {
-    process.stdout.write(formatHeldOutTable(result.scenarios));
+    process.stdout.write(formatHeldOutTable(result.scenarios, result.reliabilityMs));
   }
   process.stderr.write(`eval:heldout: done in ${((performance.now() - started) / 1000).toFixed(1)} s\n`);
 } catch (error) {

@@ -31,6 +31,8 @@ export interface RecordingResult {
  */
 export class EvaluationRun {
   readonly pipeline: SynthesisPipeline;
+  /** Wall time (ms) of the reliability stage of every frame evaluated so far (inside the synthesis time). */
+  readonly reliabilityTimes: number[] = [];
   private readonly baselines: BaselineMethod[] = [new RawBaseline(), new HoldBaseline(), new RestBaseline()];
   private readonly frame = createSensorFrame();
   private readonly truth = new Float64Array(SENSOR_JOINT_COUNT * 3);
@@ -79,6 +81,7 @@ export class EvaluationRun {
       let started = performance.now();
       const output = this.pipeline.processFrame(this.frame, recorded.t);
       methods.synthesis.addTime(performance.now() - started);
+      this.reliabilityTimes.push(this.pipeline.timings.reliabilityMs);
       for (const baseline of this.baselines) {
         started = performance.now();
         baseline.processFrame(this.frame);

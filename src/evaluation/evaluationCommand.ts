@@ -73,13 +73,18 @@ export async function loadDatabase(file: string): Promise<SegmentDatabase> {
 
 /** Scores recordings with one database; progress lines go to `log`. */
 export async function evaluateFiles(files: readonly string[], database: SegmentDatabase, filler: FillerKind, log: (line: string) => void): Promise<EvaluationReport> {
+  return (await evaluateFilesWithTimes(files, database, filler, log)).report;
+}
+
+/** evaluateFiles, plus the reliability stage's time per frame (ms) of every frame. */
+export async function evaluateFilesWithTimes(files: readonly string[], database: SegmentDatabase, filler: FillerKind, log: (line: string) => void): Promise<{ report: EvaluationReport; reliabilityTimes: number[] }> {
   const run = new EvaluationRun(database, { filler });
   const results: RecordingResult[] = [];
   for (const file of files) {
     log(`eval: ${file}`);
     results.push(await run.evaluate(file));
   }
-  return buildReport(results, FILLER_NOTES[filler]);
+  return { report: buildReport(results, FILLER_NOTES[filler]), reliabilityTimes: run.reliabilityTimes };
 }
 
 /** True for the errors that mean "this input cannot be evaluated" (exit 2), not a bug. */

@@ -8,7 +8,8 @@ import { importBvh } from '../motion/bvhImport';
 import { formatSimulatedRecording } from '../simulation/formatSimulatedRecording';
 import { simulateRecording } from '../simulation/simulateRecording';
 import type { FillerKind } from '../synthesis/SynthesisPipeline';
-import { evaluateFiles, loadDatabase } from './evaluationCommand';
+import { evaluateFilesWithTimes, loadDatabase } from './evaluationCommand';
+import { percentile } from './MetricsAccumulator';
 import type { EvaluationReport } from './evaluationReport';
 
 /**
@@ -41,6 +42,8 @@ export interface HeldOutPaths {
 export interface HeldOutResult {
   readonly database: string;
   readonly scenarios: Record<string, EvaluationReport>;
+  /** Per scenario: the reliability stage alone (toCanonical + ReliabilityEstimator), ms per frame. */
+  readonly reliabilityMs: Record<string, { median: number | null; p99: number | null }>;
 }
 
 const run = promisify(execFile);
@@ -118,9 +121,14 @@ export async function runHeldOut(paths: HeldOutPaths, filler: FillerKind, log: (
   const databaseFile = await heldOutDatabase(paths, key, log);
   const database = await loadDatabase(databaseFile);
   const scenarios: Record<string, EvaluationReport> = {};
+  const reliabilityMs: Record<string, { median: number | null; p99: number | null }> = {};
   for (const scenario of HELD_OUT_SCENARIOS) {
     const files = await heldOutRecordings(paths, key, scenario, log);
-    scenarios[scenario] = await evaluateFiles(files, database, filler, log);
+    const { report, reliabilityTimes } = await evaluateFilesWithTimes(files, database, filler, log);
+    scenarios[scenario] = report;
+    const sorted = Float64Array.from(reliabilityTimes).sort();
+    const round = (value: number | null) => (value === null ? null : Number(value.toFixed(4)));
+    reliabilityMs[scenario] = { median: round(percentile(sorted, 0.5)), p99: round(percentile(sorted, 0.99)) };
   }
-  return { database: databaseFile, scenarios };
+  return { database: databaseFile, scenarios, reliabilityMs };
 }

@@ -6,10 +6,11 @@ function cell(value: number | null | undefined, digits: number, width: number): 
 
 /**
  * The per-scenario table of `npm run eval:heldout`: the synthesis method's detection
- * (precision, recall, f1), rejected rate and time per frame, then mpjpe (mm) of every method and
+ * (precision, recall, f1), rejected rate, the reliability stage's median ms per frame, the
+ * whole pipeline's median and p99 ms per frame, then mpjpe (mm) of every method and
  * the error on the corrupted joints of synthesis against raw.
  */
-export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>): string {
+export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>, reliabilityMs: Record<string, { median: number | null; p99: number | null }>): string {
   const header = [
     'scenario'.padEnd(15),
     'frames'.padStart(6),
@@ -17,6 +18,7 @@ export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>):
     'recall'.padStart(7),
     'f1'.padStart(6),
     'rejected'.padStart(8),
+    'rel ms'.padStart(7),
     'ms med'.padStart(7),
     'ms p99'.padStart(7),
     'mpjpe synth'.padStart(11),
@@ -37,6 +39,7 @@ export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>):
       cell(m.synthesis.detect?.recall, 3, 7),
       cell(m.synthesis.detect?.f1, 3, 6),
       cell(m.synthesis.rejected_rate, 4, 8),
+      cell(reliabilityMs[name]?.median, 4, 7),
       cell(m.synthesis.ms_per_frame.median, 3, 7),
       cell(m.synthesis.ms_per_frame.p99, 3, 7),
       cell(m.synthesis.mpjpe_mm, 1, 11),

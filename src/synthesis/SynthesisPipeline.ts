@@ -60,6 +60,8 @@ export class SynthesisPipeline {
   readonly filler: PoseFiller;
   /** 'segments' or 'hold'. */
   readonly fillerKind: FillerKind;
+  /** Wall time of the last frame's stages, ms (performance.now; for the overlay and the evaluation). */
+  readonly timings = { reliabilityMs: 0, fillerMs: 0 };
 
   private config: SynthesisConfig;
   private readonly output: PipelineOutput;
@@ -110,13 +112,17 @@ export class SynthesisPipeline {
     const dt = elapsed > 0 && elapsed <= MAX_DT ? elapsed : DEFAULT_DT;
     this.lastT = t;
 
+    const started = performance.now();
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.usable[j] = frame.confidences[j] > 0 ? 1 : 0;
     toCanonical(frame, this.usable, this.allObservation);
     const reliable = this.reliability.update(frame, this.allObservation, dt);
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.reliable[j] = reliable[j] === 1 && (!this.config.privacy || PRIVACY_KEEP[j] === 1) ? 1 : 0;
+    const judged = performance.now();
 
     toCanonical(frame, this.reliable, this.reliableObservation);
     this.filler.step(this.reliableObservation, this.reliable, this.proportions, dt);
+    this.timings.reliabilityMs = judged - started;
+    this.timings.fillerMs = performance.now() - judged;
 
     const out = this.output;
     forwardKinematics(this.filler.rotations, this.filler.rootPosition, this.proportions.offsets, this.bonePositions, this.boneWorld);

@@ -15,7 +15,7 @@ describe('MetricsAccumulator', () => {
     const a = new MetricsAccumulator(true);
     const all = mask(Array.from({ length: 15 }, (_, j) => j));
     // Corrupt: 0 and 1. Rejected: 0 and 2. Joint 14 is not present.
-    a.addFrame(predicted, truth, mask([14]), mask([0, 1]), mask(all.map((_, j) => j).filter((j) => j !== 14)), mask([0, 2]));
+    a.addFrame(predicted, truth, mask([14]), mask([0, 1]), mask(Array.from({ length: 14 }, (_, j) => j)), mask([0, 2]));
     const json = a.toJson();
     expect(json.detect).toEqual({ precision: 0.5, recall: 0.5, f1: 0.5 });
     expect(json.rejected_rate).toBeCloseTo(2 / 14, 5);
