@@ -10,6 +10,7 @@ import { ControlBar } from './app/controlBar';
 import { installDebugHook, type DebugState } from './app/debugHook';
 import { requireElement } from './app/dom';
 import { FrameStats } from './app/frameStats';
+import { installIdleFade } from './app/idleControls';
 import { installShortcuts } from './app/keyboardShortcuts';
 import { MessageArea } from './app/messageArea';
 import { markMilestone } from './app/milestones';
@@ -82,7 +83,7 @@ if (scene === null) {
     },
     onFrame: (message, receivedAt) => {
       markMilestone('first-frame');
-      worker.sendFrame(message.frame.t, message.frame.users[0] ?? null, receivedAt, message.sentAt);
+      worker.sendFrame(message.frame.t, privacy.prepareUser(message.frame.users[0] ?? null), receivedAt, message.sentAt);
     },
     onHello: (hello) => {
       markMilestone('socket-hello');
@@ -104,7 +105,9 @@ if (scene === null) {
   const statsPanel = new StatsPanel(() => stats.snapshot());
   const loadFile = (file: File): void => void avatars.load(file, file.name);
   new ControlBar(store, loadFile);
-  bindViewSettings(store, { scene, loop, statsPanel, legend, controls: requireElement('ui', HTMLDivElement), root: document.documentElement });
+  const controls = requireElement('ui', HTMLDivElement);
+  bindViewSettings(store, { scene, loop, statsPanel, legend, controls, root: document.documentElement });
+  installIdleFade(window, controls, requireElement('controls', HTMLElement));
   installShortcuts(window, (action) => runShortcut(store, action));
   installAvatarDrop(window, loadFile);
   const fitToWindow = (): void => {

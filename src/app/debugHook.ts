@@ -15,8 +15,9 @@ import type { RenderLoop } from './renderLoop';
  * NaN aside), computed on call; nothing here changes the page.
  *
  *   state()    connection kind and reason, the bridge's privacy, worker and avatar status, view settings
- *   pose()     the pose on screen: root and rotations given to the avatar, bone sources,
- *              sensor joint reliability and presence, segment, timestamps; null before the first
+ *   pose()     the pose on screen (drawn by the last posed frame): root and rotations given to
+ *              the avatar, and of the newest worker pose its bone sources, sensor joint
+ *              reliability and presence, segment and timestamps; null before the first
  *   stats()    StatsSnapshot (fps, frame age, worker ms, first posed frame, …) and dropped frames
  *   latency()  sensor-to-pose samples, ms: Date.now() − sentAt when each pose reached the main thread
  *   joints()   canonical joints of the pose on screen, projected to CSS pixels of the canvas
@@ -45,7 +46,10 @@ export interface DebugState {
 }
 
 export interface DebugPose {
+  /** Sensor time (ms) of the newest worker pose when this pose was drawn. */
   readonly t: number;
+  /** performance.now() when it was drawn. */
+  readonly drawnAt: number;
   readonly segment: number;
   readonly rootPosition: number[];
   readonly rotations: number[];
@@ -95,7 +99,8 @@ export function installDebugHook(target: Window, sources: DebugSources): HotenDe
       if (!loop.posed) return null;
       const d = loop.details;
       return {
-        t: d.t,
+        t: loop.displayedT,
+        drawnAt: loop.displayedAt,
         segment: d.segment,
         rootPosition: Array.from(loop.displayedRoot),
         rotations: Array.from(loop.displayedRotations),

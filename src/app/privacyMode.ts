@@ -1,4 +1,6 @@
 import type { AppStore } from '../client/appState';
+import type { RecordedUser } from '../recording/recordingTypes';
+import { PRIVACY_KEEP } from '../skeleton/sensorJoints';
 import type { SynthesisConfig } from '../worker/messages';
 import type { UserMessage } from './messageArea';
 import { describePrivacy, type PrivacyStatus } from './privacyStatus';
@@ -43,6 +45,18 @@ export class PrivacyMode {
   /** Privacy the worker should apply: asked for here, or applied by the bridge anyway. */
   get effective(): boolean {
     return this.store.state.privacy || this.bridgePrivacy === true;
+  }
+
+  /**
+   * The user as the worker should see it: with privacy asked for on this page, the joints the
+   * bridge would have removed are set to null here (in place: the decoded frame is ours), so
+   * the synthesis never uses them even though they were received.
+   */
+  prepareUser(user: RecordedUser | null): RecordedUser | null {
+    if (user === null || !this.store.state.privacy || this.bridgePrivacy === true) return user;
+    const joints = user.joints;
+    for (let j = 0; j < joints.length; j++) if (PRIVACY_KEEP[j] === 0) joints[j] = null;
+    return user;
   }
 
   /** The bridge said what it applies (hello or config), or the connection is gone (null). */

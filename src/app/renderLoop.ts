@@ -46,6 +46,10 @@ export class RenderLoop {
   readonly displayedRoot = new Float32Array(3);
   /** [B×4] the rotations given to the avatar on the last posed frame. */
   readonly displayedRotations = new Float32Array(BONE_COUNT * 4);
+  /** Sensor time (ms) of the newest pose when the last posed frame was drawn. */
+  displayedT = Number.NaN;
+  /** performance.now() of the last posed frame. */
+  displayedAt = Number.NaN;
   readonly placement = new RootPlacement();
   private readonly interpolator = new PoseInterpolator();
   private readonly sampledRoot = new Float32Array(3);
@@ -130,6 +134,8 @@ export class RenderLoop {
     if (avatar !== null && this.interpolator.sample(now, this.sampledRoot, this.displayedRotations)) {
       this.placement.update(this.sampledRoot, this.displayedRotations, dt, this.displayedRoot);
       avatar.applyPose(this.displayedRoot, this.displayedRotations);
+      this.displayedT = this.details.t;
+      this.displayedAt = now;
       posed = true;
       if (this.overlayVisible) {
         const d = this.details;

@@ -1,4 +1,5 @@
 import { CLOSE_CODES } from '../protocol/closeCodes';
+import { parseMessageObject } from '../protocol/decodeClientMessage';
 import { decodeServerMessage } from '../protocol/decodeServerMessage';
 import { encodeMessage } from '../protocol/encodeMessage';
 import type { ServerConfig, ServerError, ServerFrame, ServerHello } from '../protocol/messages';
@@ -49,6 +50,9 @@ export interface ConnectionEvents {
 
 /** Close codes after which retrying cannot help: the same request would be refused again. */
 const PERMANENT_CLOSE_CODES: ReadonlySet<number> = new Set([CLOSE_CODES.BAD_ROOM, CLOSE_CODES.BAD_VERSION]);
+
+/** Server message types of protocol 1; others come from a newer bridge and are skipped (docs/protocol.md, Versioning). */
+const KNOWN_TYPES: ReadonlySet<string> = new Set(['hello', 'frame', 'config', 'error']);
 
 /** How often the "no sensor frames" watchdog looks, ms. */
 const WATCHDOG_MS = 200;
@@ -182,6 +186,12 @@ export class BridgeConnection {
     }
     const decoded = decodeServerMessage(data);
     if (!decoded.ok) {
+      // The protocol asks clients to skip message types they do not know, so a newer bridge can add some.
+      const parsed = decoded.error.code === 'BAD_MESSAGE' ? parseMessageObject(data) : null;
+      if (parsed?.ok === true && !KNOWN_TYPES.has(parsed.message.type)) {
+        console.debug(`hoten: skipped a "${parsed.message.type.slice(0, 32)}" message from the bridge (not in protocol 1)`);
+        return;
+      }
       this.events.onDecodeError?.(decoded.error);
       return;
     }

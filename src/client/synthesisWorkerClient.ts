@@ -28,11 +28,13 @@ export interface SynthesisWorkerEvents {
 }
 
 /**
- * Frames the worker may have queued at once. Sensor frames come at ~30 Hz and a frame takes the
- * worker a few ms, so more than two waiting means it fell behind; then only the newest frame
- * waits here and older ones are dropped (counted), so latency never grows without bound.
+ * Frames the worker may have queued at once: about a second of sensor frames. The synthesis
+ * needs every frame (its reliability cues compare each frame with the one before), and a
+ * frame takes the worker a few ms, so the bursts that follow a busy main thread are passed on
+ * whole. Only a worker that is this far behind loses frames: then just the newest one waits
+ * here and older ones are dropped (counted), so latency and memory never grow without bound.
  */
-export const MAX_FRAMES_IN_FLIGHT = 2;
+export const MAX_FRAMES_IN_FLIGHT = 30;
 
 /**
  * Main-thread side of the synthesis worker (src/worker/messages.ts): init with the segment

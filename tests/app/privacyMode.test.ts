@@ -75,6 +75,18 @@ describe('PrivacyMode', () => {
     expect(reports).toHaveLength(0);
   });
 
+  it('must drop the hidden joints before the worker when privacy is on here but not on the bridge', () => {
+    const { store, mode } = setup(false);
+    mode.bridgeSaid(false);
+    const joint: [number, number, number, number, number, number, number, number, number] = [1, 2, 3, 1, 0, 0, 0, 1, 1];
+    const user = () => ({ id: 1, state: 'tracked' as const, joints: Array.from({ length: 15 }, () => [...joint] as typeof joint) });
+    expect(mode.prepareUser(user())?.joints.every((j) => j !== null)).toBe(true);
+    store.toggle('privacy');
+    const prepared = mode.prepareUser(user())!;
+    expect(prepared.joints.map((j) => j !== null)).toEqual([true, true, true, true, true, true, true, true, false, false, false, false, false, false, false]);
+    expect(mode.prepareUser(null)).toBeNull();
+  });
+
   it('must send the privacy again to a worker that became ready', () => {
     const { mode, worker } = setup(true);
     mode.workerReady();

@@ -201,6 +201,17 @@ describe('BridgeConnection', () => {
     expect(frames).toHaveLength(1);
   });
 
+  it('must skip message types of a newer protocol without reporting them', () => {
+    const { env, connection, events, frames } = setup();
+    connection.start();
+    env.socket.open();
+    env.socket.message(HELLO);
+    env.socket.message({ type: 'stats', viewers: 3 });
+    env.socket.message(frameText(1));
+    expect(events).toEqual(['hello']);
+    expect(frames).toHaveLength(1);
+  });
+
   it('must ignore frames before the hello', () => {
     const { env, connection, frames } = setup();
     connection.start();

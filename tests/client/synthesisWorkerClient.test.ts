@@ -77,26 +77,25 @@ describe('SynthesisWorkerClient', () => {
   it('must keep at most MAX_FRAMES_IN_FLIGHT frames in the worker and drop stale ones', () => {
     const { worker, client, poses, tick } = setup();
     worker.reply({ type: 'ready', id: 1, frames: 10, segments: 2 });
-    for (let i = 0; i < 5; i++) client.sendFrame(i, null, i);
+    const sent = MAX_FRAMES_IN_FLIGHT + 3;
+    for (let i = 0; i < sent; i++) client.sendFrame(i, null, i);
     expect(worker.frames()).toHaveLength(MAX_FRAMES_IN_FLIGHT);
     expect(client.droppedFrames).toBe(2);
     const [first] = worker.frames();
     tick(4);
     worker.reply(pose(first.id));
     expect(poses[0].arrivedAt).toBe(104);
-    expect(worker.frames().map((f) => f.t)).toEqual([0, 1, 4]);
+    expect(worker.frames().map((f) => f.t)).toEqual([...Array.from({ length: MAX_FRAMES_IN_FLIGHT }, (_, i) => i), sent - 1]);
   });
 
   it('must free a slot when a frame fails, and report the failure', () => {
     const { worker, client, failures } = setup();
     worker.reply({ type: 'ready', id: 1, frames: 10, segments: 2 });
-    client.sendFrame(0, null, 0);
-    client.sendFrame(1, null, 1);
-    client.sendFrame(2, null, 2);
+    for (let i = 0; i <= MAX_FRAMES_IN_FLIGHT; i++) client.sendFrame(i, null, i);
     const [first] = worker.frames();
     worker.reply({ type: 'error', id: first.id, code: 'BAD_FRAME', message: 'frame 3: user.joints[2] must be null or 9 finite numbers' });
     expect(failures).toEqual([{ code: 'BAD_FRAME', message: 'Synthesis: frame 3: user.joints[2] must be null or 9 finite numbers.', fatal: false }]);
-    expect(worker.frames().map((f) => f.t)).toEqual([0, 1, 2]);
+    expect(worker.frames()).toHaveLength(MAX_FRAMES_IN_FLIGHT + 1);
   });
 
   it('must treat a bad database and a crash as fatal, with what to do', () => {

@@ -5,7 +5,7 @@ import type { CanonicalBoneName } from '../../src/skeleton/canonicalSkeleton';
 import { type PageProblems, waitForValue, watchPage } from './browser';
 
 /** Time the page gets to connect, load the avatar and the database, and pose the avatar. */
-export const FIRST_POSE_TIMEOUT_MS = 20_000;
+export const FIRST_POSE_TIMEOUT_MS = 45_000;
 
 type HookWindow = Window & { __hoten?: HotenDebugHook };
 

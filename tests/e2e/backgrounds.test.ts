@@ -5,7 +5,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { REPO_ROOT } from './appBuild';
 import { type AppPage, openApp } from './appPage';
 import { waitForText, waitForValue, waitForVisibility } from './browser';
-import { colourDistance, type E2eSession, startSession } from './e2eSession';
+import { colourDistance, E2E_TEST_TIMEOUT_MS, type E2eSession, startSession } from './e2eSession';
 
 /**
  * Backgrounds for video calls and avatar loading, in a real browser. Each background is
@@ -60,21 +60,21 @@ describe('backgrounds and avatars (browser)', () => {
     expect(await page.evaluate(() => getComputedStyle(document.body).backgroundColor)).toBe('rgba(0, 0, 0, 0)');
     await page.screenshot({ path: join(SCREENSHOTS, 'background-transparent.png'), omitBackground: true });
     expect(app.problems.consoleErrors).toEqual([]);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must fill with chroma green for bg=green', async () => {
     const app = await capture('green');
     const [corner] = await app.pixels([[4, 4]]);
     expect(colourDistance(corner, [0x00, 0xb1, 0x40])).toBeLessThan(4);
     await page.screenshot({ path: join(SCREENSHOTS, 'background-green.png') });
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must fill with the given colour for bg=#rrggbb', async () => {
     const app = await capture('#336699');
     const [corner] = await app.pixels([[4, 4]]);
     expect(colourDistance(corner, [0x33, 0x66, 0x99])).toBeLessThan(4);
     await page.screenshot({ path: join(SCREENSHOTS, 'background-color.png') });
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must show the room for bg=room', async () => {
     const app = await capture('room');
@@ -83,7 +83,7 @@ describe('backgrounds and avatars (browser)', () => {
     // Wall and floor are different surfaces.
     expect(colourDistance(wall, floor)).toBeGreaterThan(5);
     await page.screenshot({ path: join(SCREENSHOTS, 'background-room.png') });
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must show what failed for a broken avatar URL and keep the default avatar', async () => {
     const app = await openApp(session.browser.context, session.baseUrl, '/?avatar=/no-such-avatar.glb', page);
@@ -94,10 +94,14 @@ describe('backgrounds and avatars (browser)', () => {
     expect(text).toMatch(/HTTP 404/);
     expect(text).toMatch(/Showing the default avatar instead/);
     await waitForVisibility(page, '.message[data-kind="error"]', true);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
+
+  /** The page of the drop tests (loaded once for both). */
+  let dropPage: AppPage | null = null;
 
   it('must refuse a dropped file that is not a humanoid and keep the current avatar', async () => {
     const app = await openApp(session.browser.context, session.baseUrl, '/', page);
+    dropPage = app;
     await app.waitForPose();
     await dropFile(page, 'box.gltf', NOT_HUMANOID_GLTF, 'model/gltf+json');
     const text = await waitForText(page, '.message[data-kind="error"]', /Could not use the avatar "box\.gltf"/, 10_000);
@@ -106,10 +110,11 @@ describe('backgrounds and avatars (browser)', () => {
     expect(state.avatar).toMatchObject({ status: 'ready', source: 'avatar.glb', lastError: 'NOT_HUMANOID' });
     await dropFile(page, 'notes.txt', 'hello', 'text/plain');
     await waitForText(page, '.message[data-kind="error"]', /\.txt file, which is not supported/, 10_000);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must load a dropped .glb humanoid', async () => {
-    const app = await openApp(session.browser.context, session.baseUrl, '/', page);
+    // The page of the previous test, with the default avatar still on screen.
+    const app = dropPage ?? (await openApp(session.browser.context, session.baseUrl, '/', page));
     await app.waitForPose();
     await page.evaluate(async () => {
       const bytes = await (await fetch('/avatar.glb')).arrayBuffer();
@@ -121,7 +126,7 @@ describe('backgrounds and avatars (browser)', () => {
     await waitForValue(async () => (await app.state()).avatar.source, (source) => source === 'my-avatar.glb', 10_000, 'the dropped avatar on screen');
     await waitForVisibility(page, '#drop-zone', false);
     expect(app.problems.pageErrors).toEqual([]);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 });
 
 /** Drops a file made of `text` onto the page, as a person dragging it from the desktop would. */

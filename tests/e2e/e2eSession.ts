@@ -2,6 +2,12 @@ import { buildAppOnce } from './appBuild';
 import { launchBrowser, type TestBrowser } from './browser';
 import { type PageBridge, startPageBridge } from './pageBridge';
 
+/**
+ * Time for one browser test: a page load with a software renderer compiles its shaders on the
+ * CPU, which takes seconds on a busy two-core machine.
+ */
+export const E2E_TEST_TIMEOUT_MS = 90_000;
+
 /** One test file's setup: the built app, a bridge replaying a fixture, and one browser. */
 export interface E2eSession {
   readonly bridge: PageBridge;

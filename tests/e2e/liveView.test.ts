@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { type AppPage, openApp } from './appPage';
 import { waitForText, waitForValue, waitForVisibility } from './browser';
-import { colourDistance, type E2eSession, startSession } from './e2eSession';
+import { colourDistance, E2E_TEST_TIMEOUT_MS, type E2eSession, startSession } from './e2eSession';
 
 /**
  * The live view in a real browser: the bridge replays the default fixture, the page connects,
@@ -30,7 +30,7 @@ describe('live view (browser)', () => {
     expect(app.problems.pageErrors).toEqual([]);
     expect(app.problems.consoleErrors).toEqual([]);
     await waitForText(app.page, '#status-text', /^Live/);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must draw the avatar: pixels on its body differ from the background', async () => {
     // Polled: the first frames may be drawn before every shader is ready.
@@ -44,7 +44,7 @@ describe('live view (browser)', () => {
       10_000,
       'avatar pixels (chest, hips, head) that differ from the background',
     );
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must move the bones over time with the replay', async () => {
     const first = (await app.pose())!;
@@ -55,7 +55,7 @@ describe('live view (browser)', () => {
     const stats = await app.stats();
     expect(stats.posesReceived).toBeGreaterThan(10);
     expect(stats.fps).toBeGreaterThan(0);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must keep the avatar centred with its feet on the floor', async () => {
     const pose = (await app.pose())!;
@@ -64,7 +64,7 @@ describe('live view (browser)', () => {
     // Hips about a leg length above the floor (1 m on the canonical skeleton).
     expect(pose.rootPosition[1]).toBeGreaterThan(0.6);
     expect(pose.rootPosition[1]).toBeLessThan(1.3);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must show the overlay and the stats with O and S, and the segment id', async () => {
     await app.page.keyboard.press('o');
@@ -80,7 +80,7 @@ describe('live view (browser)', () => {
     await app.page.keyboard.press('s');
     await waitForVisibility(app.page, '#legend', false);
     await waitForVisibility(app.page, '#stats', false);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must switch framing and mirror from the buttons', async () => {
     const full = await app.joints();
@@ -94,10 +94,11 @@ describe('live view (browser)', () => {
     await app.page.click('#button-mirror');
     expect((await app.state()).view.mirror).toBe(true);
     const mirrored = await app.joints();
-    // The left hand changes sides of the hips.
-    expect(Math.sign(mirrored.leftHand![0] - mirrored.hips![0])).toBe(-Math.sign(before.leftHand![0] - before.hips![0]));
+    // The shoulders swap sides on screen (facing the camera, the left one is on the right).
+    expect(before.leftUpperArm![0]).toBeGreaterThan(before.rightUpperArm![0]);
+    expect(mirrored.leftUpperArm![0]).toBeLessThan(mirrored.rightUpperArm![0]);
     await app.page.click('#button-mirror');
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must hide every control with H and with ?ui=0', async () => {
     await app.page.keyboard.press('h');
@@ -106,12 +107,11 @@ describe('live view (browser)', () => {
     await waitForVisibility(app.page, '#ui', true);
     await app.page.click('#button-hide');
     await waitForVisibility(app.page, '#ui', false);
-    const clean = await openApp(session.browser.context, session.baseUrl, '/?ui=0&mirror=1&framing=upper&stats=1');
-    await clean.waitForPose();
-    await waitForVisibility(clean.page, '#ui', false);
-    expect((await clean.state()).view).toMatchObject({ ui: false, mirror: true, framing: 'upper', stats: true });
-    await clean.page.close();
-  });
+    app = await openApp(session.browser.context, session.baseUrl, '/?ui=0&mirror=1&framing=upper&stats=1', app.page);
+    await app.waitForPose();
+    await waitForVisibility(app.page, '#ui', false);
+    expect((await app.state()).view).toMatchObject({ ui: false, mirror: true, framing: 'upper', stats: true });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must show the disconnect with a retry countdown when the bridge goes away', async () => {
     await app.page.keyboard.press('h');
@@ -120,5 +120,5 @@ describe('live view (browser)', () => {
     await waitForValue(async () => (await app.state()).connection, (kind) => kind === 'disconnected', 10_000, 'disconnected');
     await waitForText(app.page, '#status-text', /^Disconnected · retrying in \d+ s$/);
     await waitForVisibility(app.page, '#status-retry', true);
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 });

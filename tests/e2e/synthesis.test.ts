@@ -8,7 +8,7 @@ import { SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/worker/messages';
 import { buildAppOnce, REPO_ROOT } from './appBuild';
 import { type AppPage, openApp } from './appPage';
 import { waitForText, waitForValue } from './browser';
-import { colourDistance, type E2eSession, startSession } from './e2eSession';
+import { colourDistance, E2E_TEST_TIMEOUT_MS, type E2eSession, startSession } from './e2eSession';
 import { type PageBridge, startPageBridge } from './pageBridge';
 
 /**
@@ -79,7 +79,7 @@ describe('synthesis in the page (browser)', () => {
   });
 
   it('must turn overlay joints and bones from sensor to replaced when the arm is occluded', async () => {
-    const app = await openApp(session.browser.context, session.baseUrl, '/?overlay=1&stats=1');
+    const app = await openApp(session.browser.context, session.baseUrl, '/?overlay=1');
     await app.waitForPose();
     const seen = { reliableArm: false, replacedArm: false, replacedBone: false, drawnSensor: false, drawnReplaced: false };
     let screenshotTaken = false;
@@ -99,6 +99,8 @@ describe('synthesis in the page (browser)', () => {
             seen.drawnReplaced = true;
             if (!screenshotTaken) {
               screenshotTaken = true;
+              // A pointer movement brings back the control bar, which fades while the pointer rests.
+              await app.page.mouse.move(700, 300);
               await app.page.screenshot({ path: join(REPO_ROOT, 'docs/screenshots/overlay.png') });
             }
           }
@@ -113,7 +115,7 @@ describe('synthesis in the page (browser)', () => {
     expect(app.problems.pageErrors).toEqual([]);
     expect(app.problems.consoleErrors).toEqual([]);
     await app.page.close();
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must say that privacy on the page alone still streams the full body', async () => {
     const app = await openApp(session.browser.context, session.baseUrl, '/');
@@ -125,7 +127,7 @@ describe('synthesis in the page (browser)', () => {
     expect((await app.state()).view.privacy).toBe(true);
     expect(await app.page.getAttribute('#button-privacy', 'aria-pressed')).toBe('true');
     await app.page.close();
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 
   it('must receive no hidden joints in privacy mode and still draw legs', async () => {
     privacyBridge = await startPageBridge(await buildAppOnce(), 'tests/fixtures/privacy-standing.skel.jsonl', { privacy: true });
@@ -183,5 +185,5 @@ describe('synthesis in the page (browser)', () => {
     expect(app.problems.pageErrors).toEqual([]);
     expect(app.problems.consoleErrors).toEqual([]);
     await page.close();
-  });
+  }, E2E_TEST_TIMEOUT_MS);
 });
