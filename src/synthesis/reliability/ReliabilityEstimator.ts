@@ -1,4 +1,4 @@
-import { BONE_COUNT, BONE_INDEX, type CanonicalBoneName } from '../../skeleton/canonicalSkeleton';
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT, type CanonicalBoneName } from '../../skeleton/canonicalSkeleton';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT, SENSOR_PARENT, type SensorJointName } from '../../skeleton/sensorJoints';
 import { SENSED_BONES } from '../../skeleton/sensorMapping';
 import type { SegmentDatabase } from '../../database/SegmentDatabase';
@@ -206,6 +206,12 @@ export class ReliabilityEstimator {
     this.reset();
   }
 
+  /** Length (m) of the edge between a bone's defining joints (learned, or the canonical guess), at least 5 cm. */
+  private boneLength(bone: number): number {
+    const e = BONE_EDGE_ANY[bone];
+    return Math.max(0.05, e >= 0 ? this.edgeLengths.current(e, this.proportions.scale) : 0.2 * this.proportions.scale);
+  }
+
   /** Forgets the person and every frame seen (a new user). */
   reset(): void {
     this.proportions.reset();
@@ -248,13 +254,13 @@ export class ReliabilityEstimator {
     }
 
     // (b) continuity of rotations and positions. Noise floors: an end joint off by σ turns a
-    // bone of length L by σ/L radians, per frame (speed) and per frame² (acceleration).
+    // bone of length L by σ/L radians, and the parent's frame turns by σ/L_parent, per frame
+    // (speed) and per frame² (acceleration).
     const sigma = jointNoiseSigma(depth);
     const perFrame = dt > 0 ? 1 / dt : this.database.fps;
     for (let bone = 0; bone < BONE_COUNT; bone++) {
-      const e = BONE_EDGE_ANY[bone];
-      const length = e >= 0 ? this.edgeLengths.current(e, this.proportions.scale) : 0.2 * this.proportions.scale;
-      const angle = sigma / Math.max(0.05, length);
+      const parent = BONE_PARENT[bone];
+      const angle = sigma / this.boneLength(bone) + (parent >= 0 ? sigma / this.boneLength(parent) : 0);
       this.speedFloor[bone] = o.speedNoiseSigmas * angle * perFrame;
       this.accelerationFloor[bone] = o.accelerationNoiseSigmas * angle * perFrame * perFrame;
     }
@@ -295,9 +301,7 @@ export class ReliabilityEstimator {
       this.covered[bone] = this.trusted[bone] === 1 && !explained && (TRUNK_OF[bone] < 0 || this.trusted[TRUNK_OF[bone]] === 1) ? 1 : 0;
     }
     for (let bone = 0; bone < BONE_COUNT; bone++) {
-      const e = BONE_EDGE_ANY[bone];
-      const length = e >= 0 ? this.edgeLengths.current(e, this.proportions.scale) : 0.2 * this.proportions.scale;
-      this.noiseCells[bone] = (o.coverageNoiseSigmas * sigma * Math.SQRT2) / Math.max(0.05, length) / COVERAGE_CELL_ANGLE;
+      this.noiseCells[bone] = (o.coverageNoiseSigmas * sigma * Math.SQRT2) / this.boneLength(bone) / COVERAGE_CELL_ANGLE;
     }
     coverageCue(this.direction, this.covered, this.coverageDistance, o.coverageDilation, this.noiseCells, cues.coverage, cues.coverageCell);
     cues.pose.fill(0);
