@@ -81,13 +81,16 @@ export const SENSED_BONES: readonly SensedBone[] = Object.freeze([
   { bone: 'leftLowerArm', from: 'leftElbow', to: 'leftHand' },
   { bone: 'rightUpperArm', from: 'rightShoulder', to: 'rightElbow' },
   { bone: 'rightLowerArm', from: 'rightElbow', to: 'rightHand' },
+  // Hands continue their forearms: the wrist angle is not measured.
+  { bone: 'leftHand', from: 'leftElbow', to: 'leftHand' },
+  { bone: 'rightHand', from: 'rightElbow', to: 'rightHand' },
   { bone: 'leftUpperLeg', from: 'leftHip', to: 'leftKnee' },
   { bone: 'leftLowerLeg', from: 'leftKnee', to: 'leftFoot' },
   { bone: 'rightUpperLeg', from: 'rightHip', to: 'rightKnee' },
   { bone: 'rightLowerLeg', from: 'rightKnee', to: 'rightFoot' },
 ]);
 
-/** Canonical bones the sensor never determines (M_na): hands, feet, toes. */
+/** Canonical bones the sensor never determines (M_na): feet and toes (and the fingers the skeleton does not have). */
 export const NEVER_SENSED_BONES: readonly CanonicalBoneName[] = Object.freeze(
   CANONICAL_BONES.filter((bone) => !SENSED_BONES.some((sensed) => sensed.bone === bone)),
 );

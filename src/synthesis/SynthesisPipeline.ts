@@ -9,7 +9,8 @@ import { HoldFiller } from './holdFiller';
 import type { PoseFiller } from './poseFiller';
 import { ReliabilityEstimator } from './reliability/ReliabilityEstimator';
 import type { ReliabilityOptions } from './reliability/reliabilityOptions';
-import type { SensorFrame } from './sensorFrame';
+import { createSensorFrame, type SensorFrame } from './sensorFrame';
+import { OneEuroFilter, type OneEuroSettings } from './oneEuroFilter';
 import { Synthesizer } from './Synthesizer';
 import { createCanonicalObservation, toCanonical, type CanonicalObservation } from './toCanonical';
 
@@ -36,6 +37,18 @@ export interface PipelineOptions {
   filler: FillerKind;
   reliability: Partial<ReliabilityOptions>;
 }
+
+/**
+ * Smoothing of the reliable joints before they drive the pose (positions in mm, so beta is in
+ * Hz per mm/s): sensor noise grows with distance and its third difference (the jitter metric)
+ * is ten to twenty times that of real motion. Two One Euro stages in cascade, each at 1.5 Hz for
+ * a still joint and 5.5 Hz at 1 m/s. Measured on eval-clean (docs/evaluation.md): one stage at
+ * 1 Hz leaves 141 m/s³ of jitter (truth 38) at 16.5 mm error; two stages at 1.5 Hz give 49 m/s³
+ * at 19.2 mm; three stages reach 15 m/s³ but lag fast gestures (24 mm).
+ */
+export const SENSOR_SMOOTHING: Readonly<OneEuroSettings> = Object.freeze({ minCutoff: 1.5, beta: 0.004, derivativeCutoff: 1 });
+/** Filters in cascade: two first-order stages roll noise off twice as steeply for the same lag. */
+export const SENSOR_SMOOTHING_STAGES = 2;
 
 /** Frame interval assumed for the first frame and after a gap, seconds (NiTE2 runs at 30 fps). */
 const DEFAULT_DT = 1 / 30;
@@ -73,6 +86,8 @@ export class SynthesisPipeline {
   private readonly boneWorld = new Float32Array(BONE_COUNT * 4);
   private readonly canonicalJoints = new Float32Array(SENSOR_JOINT_COUNT * 3);
   private lastT = Number.NaN;
+  private readonly smoothed: SensorFrame = createSensorFrame();
+  private readonly smoothing = Array.from({ length: SENSOR_SMOOTHING_STAGES }, () => new OneEuroFilter(SENSOR_JOINT_COUNT, { ...SENSOR_SMOOTHING }));
 
   constructor(database: SegmentDatabase, config: Partial<SynthesisConfig> = {}, options: Partial<PipelineOptions> = {}) {
     this.proportions = new BodyProportions();
@@ -100,6 +115,7 @@ export class SynthesisPipeline {
   reset(): void {
     this.reliability.reset();
     this.filler.reset();
+    for (const stage of this.smoothing) stage.reset();
     this.lastT = Number.NaN;
   }
 
@@ -119,7 +135,21 @@ export class SynthesisPipeline {
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.reliable[j] = reliable[j] === 1 && (!this.config.privacy || PRIVACY_KEEP[j] === 1) ? 1 : 0;
     const judged = performance.now();
 
-    toCanonical(frame, this.reliable, this.reliableObservation);
+    // The reliable joints, smoothed, drive the pose; a joint that was not reliable restarts its filter.
+    const smoothed = this.smoothed;
+    smoothed.confidences.set(frame.confidences);
+    smoothed.orientations.set(frame.orientations);
+    smoothed.orientationConfidences.set(frame.orientationConfidences);
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+      if (this.reliable[j]) {
+        this.smoothing[0].filter(j, frame.positions, smoothed.positions, dt);
+        for (let stage = 1; stage < this.smoothing.length; stage++) this.smoothing[stage].filter(j, smoothed.positions, smoothed.positions, dt);
+      } else {
+        for (const stage of this.smoothing) stage.reset(j);
+        for (let c = 0; c < 3; c++) smoothed.positions[j * 3 + c] = frame.positions[j * 3 + c];
+      }
+    }
+    toCanonical(smoothed, this.reliable, this.reliableObservation);
     this.filler.step(this.reliableObservation, this.reliable, this.proportions, dt);
     this.timings.reliabilityMs = judged - started;
     this.timings.fillerMs = performance.now() - judged;

@@ -61,6 +61,11 @@ const a = new Vector3();
 const b = new Vector3();
 const c = new Vector3();
 const restDirection = new Vector3();
+const spineX = new Vector3();
+const shoulderX = new Vector3();
+const blendX = new Vector3();
+const lowerUp = new Vector3();
+const upperUp = new Vector3();
 const hipsRotation = new Quaternion();
 const upperRotation = new Quaternion();
 const relative = new Quaternion();
@@ -69,6 +74,9 @@ const swing = new Quaternion();
 const twist = new Quaternion();
 const inverse = new Quaternion();
 const identity = new Quaternion();
+const headRotation = new Quaternion();
+/** The sensed head joint is the centre of the head, this far along the head bone (sensorMapping.ts), metres. */
+const HEAD_SITE = 0.09;
 
 const leftClavicle = new Quaternion();
 const rightClavicle = new Quaternion();
@@ -190,8 +198,25 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
         out.heading = headingFromX(c.set(1, 0, 0).applyQuaternion(upperRotation));
         out.headingSensed = true;
       }
-      if (upKnown && hipsKnown) {
-        // Spread hips⁻¹ · upper evenly over the three spine bones.
+      if (upKnown && hipsKnown && usable(frame, use, J.torso) && usable(frame, use, J.neck)) {
+        // The spine bones point where the joints are: spine and chest from the hips joint to the
+        // torso, upperChest from the torso to the neck, so forward kinematics puts the torso and
+        // the neck where they were sensed. Their twist goes a third and two thirds of the way
+        // from the hip line to the shoulder line.
+        spineX.set(1, 0, 0).applyQuaternion(hipsRotation);
+        shoulderX.set(1, 0, 0).applyQuaternion(upperRotation);
+        lowerUp.copy(joint(out, J.torso, c)).sub(b.fromArray(out.rootPosition as unknown as number[]));
+        upperUp.copy(joint(out, J.neck, b)).sub(c);
+        blendX.copy(spineX).multiplyScalar(2).add(shoulderX);
+        if (frameRotation(blendX, lowerUp, swing)) store(out, B.spine, swing);
+        blendX.copy(shoulderX).multiplyScalar(2).add(spineX);
+        if (frameRotation(blendX, upperUp, swing)) store(out, B.chest, swing);
+        if (frameRotation(shoulderX, upperUp, swing)) {
+          store(out, B.upperChest, swing);
+          upperRotation.copy(swing);
+        }
+      } else if (upKnown && hipsKnown) {
+        // Without the torso: spread hips⁻¹ · upper evenly over the three spine bones.
         relative.copy(hipsRotation).invert().multiply(upperRotation);
         step.copy(identity).slerp(relative, 1 / 3);
         swing.copy(hipsRotation).multiply(step);
@@ -204,18 +229,22 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
     }
   }
 
-  // Neck and head: the neck bone points at the head; the head turns with its own orientation.
+  // Neck and head: the head turns with its own orientation when the sensor gives one; the neck
+  // points at the head joint, which sits HEAD_SITE below the sensed head centre along the head.
   if (upperKnown && usable(frame, use, J.neck) && usable(frame, use, J.head)) {
-    joint(out, J.head, a).sub(joint(out, J.neck, b));
+    const headOriented = frame.orientationConfidences[J.head] >= 0.5;
+    joint(out, J.head, a);
+    if (headOriented) {
+      mirrorQuaternionZ(frame.orientations, J.head * 4, out.worldRotations, B.head * 4);
+      headRotation.fromArray(out.worldRotations as unknown as number[], B.head * 4).normalize();
+      a.sub(c.set(0, HEAD_SITE, 0).applyQuaternion(headRotation));
+    }
+    a.sub(joint(out, J.neck, b));
     if (a.lengthSq() > 1e-8) {
       limbRotation(upperRotation, B.neck, a.normalize(), null, 'arm', swing);
       store(out, B.neck, swing);
-      if (frame.orientationConfidences[J.head] >= 0.5) {
-        mirrorQuaternionZ(frame.orientations, J.head * 4, out.worldRotations, B.head * 4);
-        out.boneSensed[B.head] = 1;
-      } else {
-        store(out, B.head, swing);
-      }
+      if (headOriented) store(out, B.head, headRotation);
+      else store(out, B.head, swing);
     }
   }
 
@@ -286,6 +315,9 @@ function limb(
   if (endKnown) {
     limbRotation(upperWorld, lowerBone, lowerDirection, null, axis, lowerWorld);
     store(out, lowerBone, lowerWorld);
+    // The wrist is not measured (NiTE2's hand joint is a point): the hand continues the forearm,
+    // so the sensed hand point stays on the forearm's line.
+    if (axis === 'arm') store(out, lowerBone + 1, lowerWorld);
   }
 }
 

@@ -57,8 +57,9 @@ describe('sensorMapping', () => {
       expect(SENSOR_JOINTS).toContain(entry.to);
       expect(entry.from).not.toBe(entry.to);
     }
-    // Hands and feet have no orientation and no joint beyond them (fingers, toes): their
-    // bones and the toes can never come from the sensor.
-    for (const bone of ['leftHand', 'rightHand', 'leftFoot', 'rightFoot', 'leftToes', 'rightToes'] as const) expect(NEVER_SENSED_BONES).toContain(bone);
+    // Feet have no orientation and no joint beyond them (toes): their bones and the toes can
+    // never come from the sensor. Hands continue their forearms (the wrist is not measured).
+    for (const bone of ['leftFoot', 'rightFoot', 'leftToes', 'rightToes'] as const) expect(NEVER_SENSED_BONES).toContain(bone);
+    for (const bone of ['leftHand', 'rightHand'] as const) expect(sensed).toContain(bone);
   });
 });

@@ -93,7 +93,7 @@ describe('Synthesizer', () => {
     expect(synthesizer.boneSource[BONE_INDEX.rightUpperLeg]).toBe(SOURCE_REPLACED);
     expect(synthesizer.boneSource[BONE_INDEX.rightLowerLeg]).toBe(SOURCE_REPLACED);
     expect(synthesizer.boneSource[BONE_INDEX.leftToes]).toBe(SOURCE_NEVER_SENSED);
-    expect(synthesizer.boneSource[BONE_INDEX.leftHand]).toBe(SOURCE_NEVER_SENSED);
+    expect(synthesizer.boneSource[BONE_INDEX.leftFoot]).toBe(SOURCE_NEVER_SENSED);
     expect(synthesizer.boneSource[BONE_INDEX.leftShoulder]).toBe(SOURCE_SENSOR);
     expect(observation.boneSensed[BONE_INDEX.leftUpperArm]).toBe(1);
     // Left hand sits where the sensor put it (FK of the output with the same proportions).
