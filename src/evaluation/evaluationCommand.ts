@@ -3,7 +3,7 @@ import { readSegmentDatabase } from '../database/readSegmentDatabase';
 import { SegmentDatabaseError } from '../database/SegmentDatabaseError';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { RecordingError } from '../recording/RecordingError';
-import type { FillerKind } from '../synthesis/SynthesisPipeline';
+import type { FillerKind, PipelineOptions } from '../synthesis/SynthesisPipeline';
 import { EvaluationError } from './EvaluationError';
 import { EvaluationRun, type RecordingResult } from './evaluateRecording';
 import { buildReport, formatReport, type EvaluationReport } from './evaluationReport';
@@ -73,18 +73,18 @@ export async function loadDatabase(file: string): Promise<SegmentDatabase> {
 
 /** Scores recordings with one database; progress lines go to `log`. */
 export async function evaluateFiles(files: readonly string[], database: SegmentDatabase, filler: FillerKind, log: (line: string) => void): Promise<EvaluationReport> {
-  return (await evaluateFilesWithTimes(files, database, filler, log)).report;
+  return (await evaluateFilesWithTimes(files, database, { filler }, log)).report;
 }
 
-/** evaluateFiles, plus the reliability stage's time per frame (ms) of every frame. */
-export async function evaluateFilesWithTimes(files: readonly string[], database: SegmentDatabase, filler: FillerKind, log: (line: string) => void): Promise<{ report: EvaluationReport; reliabilityTimes: number[] }> {
-  const run = new EvaluationRun(database, { filler });
+/** evaluateFiles with any pipeline options, plus the reliability stage's time per frame (ms) of every frame. */
+export async function evaluateFilesWithTimes(files: readonly string[], database: SegmentDatabase, options: Partial<PipelineOptions>, log: (line: string) => void): Promise<{ report: EvaluationReport; reliabilityTimes: number[] }> {
+  const run = new EvaluationRun(database, options);
   const results: RecordingResult[] = [];
   for (const file of files) {
     log(`eval: ${file}`);
     results.push(await run.evaluate(file));
   }
-  return { report: buildReport(results, FILLER_NOTES[filler]), reliabilityTimes: run.reliabilityTimes };
+  return { report: buildReport(results, FILLER_NOTES[options.filler ?? 'segments']), reliabilityTimes: run.reliabilityTimes };
 }
 
 /** True for the errors that mean "this input cannot be evaluated" (exit 2), not a bug. */

@@ -8,6 +8,7 @@ import { importBvh } from '../motion/bvhImport';
 import { formatSimulatedRecording } from '../simulation/formatSimulatedRecording';
 import { simulateRecording } from '../simulation/simulateRecording';
 import type { FillerKind } from '../synthesis/SynthesisPipeline';
+import type { ReliabilityOptions } from '../synthesis/reliability/reliabilityOptions';
 import { evaluateFilesWithTimes, loadDatabase } from './evaluationCommand';
 import { percentile } from './MetricsAccumulator';
 import type { EvaluationReport } from './evaluationReport';
@@ -25,9 +26,19 @@ export const HELD_OUT_CLIPS: readonly string[] = Object.freeze(['29_03', '14_25'
 export const HELD_OUT_SCENARIOS: readonly string[] = Object.freeze(['clean', 'occlusion', 'interference', 'backwards-legs', 'jumps', 'swap', 'mixed', 'privacy']);
 /** Longest window simulated per clip, seconds (shorter clips are used whole). */
 export const HELD_OUT_SECONDS = 25;
+/** Seed base of the reported evaluation (other bases give independent recordings, for tuning). */
+export const HELD_OUT_SEED_BASE = 1000;
 /** Seed of clip c in scenario s: fixed, different for every pair. */
-export function heldOutSeed(scenarioIndex: number, clipIndex: number): number {
-  return 1000 + 10 * scenarioIndex + clipIndex;
+export function heldOutSeed(scenarioIndex: number, clipIndex: number, base = HELD_OUT_SEED_BASE): number {
+  return base + 10 * scenarioIndex + clipIndex;
+}
+
+/** What to run: which scenarios, which seeds, which pipeline. */
+export interface HeldOutSettings {
+  readonly filler: FillerKind;
+  readonly reliability: Partial<ReliabilityOptions>;
+  readonly seedBase: number;
+  readonly scenarios: readonly string[];
 }
 
 export interface HeldOutPaths {
@@ -94,14 +105,14 @@ export async function heldOutDatabase(paths: HeldOutPaths, key: string, log: (li
 }
 
 /** Simulates (or reuses) every held-out clip in one scenario; returns the recording paths. */
-export async function heldOutRecordings(paths: HeldOutPaths, key: string, scenario: string, log: (line: string) => void): Promise<string[]> {
+export async function heldOutRecordings(paths: HeldOutPaths, key: string, scenario: string, seedBase: number, log: (line: string) => void): Promise<string[]> {
   const scenarioIndex = HELD_OUT_SCENARIOS.indexOf(scenario);
   const folder = join(paths.cacheFolder, `heldout-${key}`);
   await mkdir(folder, { recursive: true });
   const files: string[] = [];
   for (let c = 0; c < HELD_OUT_CLIPS.length; c++) {
     const clipName = HELD_OUT_CLIPS[c];
-    const seed = heldOutSeed(scenarioIndex, c);
+    const seed = heldOutSeed(scenarioIndex, c, seedBase);
     const file = join(folder, `${scenario}-${clipName}-${seed}.skel.jsonl`);
     files.push(file);
     if (existsSync(file)) continue;
@@ -115,16 +126,16 @@ export async function heldOutRecordings(paths: HeldOutPaths, key: string, scenar
 }
 
 /** The whole held-out evaluation. */
-export async function runHeldOut(paths: HeldOutPaths, filler: FillerKind, log: (line: string) => void): Promise<HeldOutResult> {
+export async function runHeldOut(paths: HeldOutPaths, settings: HeldOutSettings, log: (line: string) => void): Promise<HeldOutResult> {
   await mkdir(paths.cacheFolder, { recursive: true });
   const key = await inputsHash(paths);
   const databaseFile = await heldOutDatabase(paths, key, log);
   const database = await loadDatabase(databaseFile);
   const scenarios: Record<string, EvaluationReport> = {};
   const reliabilityMs: Record<string, { median: number | null; p99: number | null }> = {};
-  for (const scenario of HELD_OUT_SCENARIOS) {
-    const files = await heldOutRecordings(paths, key, scenario, log);
-    const { report, reliabilityTimes } = await evaluateFilesWithTimes(files, database, filler, log);
+  for (const scenario of settings.scenarios) {
+    const files = await heldOutRecordings(paths, key, scenario, settings.seedBase, log);
+    const { report, reliabilityTimes } = await evaluateFilesWithTimes(files, database, { filler: settings.filler, reliability: settings.reliability }, log);
     scenarios[scenario] = report;
     const sorted = Float64Array.from(reliabilityTimes).sort();
     const round = (value: number | null) => (value === null ? null : Number(value.toFixed(4)));
