@@ -6,6 +6,7 @@ import { resolveSocketUrl } from './client/socketUrl';
 import { SynthesisWorkerClient } from './client/synthesisWorkerClient';
 import { installAvatarDrop } from './app/avatarDrop';
 import { AvatarSlot } from './app/avatarSlot';
+import { CONNECTION_MESSAGE_KEY, connectionNotice } from './app/connectionNotice';
 import { ControlBar } from './app/controlBar';
 import { installDebugHook, type DebugState } from './app/debugHook';
 import { requireElement } from './app/dom';
@@ -79,6 +80,9 @@ if (scene === null) {
   const connection = new BridgeConnection(socketUrl, browserConnectionEnvironment(), {
     onState: (state) => {
       statusPill.show(state);
+      const notice = connectionNotice(state);
+      if (notice === 'clear') messages.clear(CONNECTION_MESSAGE_KEY);
+      else if (notice !== null) messages.show(notice);
       if (state.kind === 'disconnected' || state.kind === 'failed') privacy.bridgeSaid(null);
     },
     onFrame: (message, receivedAt) => {

@@ -157,7 +157,7 @@ export class BridgeConnection {
     socket.onmessage = (event) => this.handleMessage(socket, event.data);
     socket.onerror = () => {
       // The browser says nothing about the cause; the close event that follows carries the code.
-      this.closeReason ??= this.hello === null ? `Could not reach the bridge at ${this.url}.` : 'The connection to the bridge failed.';
+      this.closeReason ??= this.hello === null ? `Could not reach the bridge at ${this.url}. Is it running (npm start)?` : 'The connection to the bridge failed.';
     };
     socket.onclose = (event) => this.handleClose(socket, event.code, event.reason);
     this.openTimer = this.env.setTimer(() => {

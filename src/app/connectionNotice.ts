@@ -1,0 +1,28 @@
+import type { ConnectionState } from '../client/connectionState';
+import type { UserMessage } from './messageArea';
+
+/** Key of the connection's message in the message area. */
+export const CONNECTION_MESSAGE_KEY = 'connection';
+
+/**
+ * What the message area should say about the connection after a state change. Pure.
+ *
+ * A single lost connection is only shown in the status pill (the bridge may just be
+ * restarting); when the retry fails too, or the bridge refused the page for good, a message
+ * says why and what to do. It stays, once per outage, until frames flow again.
+ *
+ * @returns the message to show, 'clear' to remove it, or null to leave the area as it is.
+ */
+export function connectionNotice(state: ConnectionState): UserMessage | 'clear' | null {
+  switch (state.kind) {
+    case 'live':
+    case 'no-frames':
+      return 'clear';
+    case 'failed':
+      return { kind: 'error', key: CONNECTION_MESSAGE_KEY, title: 'Not connected to the bridge', detail: state.reason };
+    case 'disconnected':
+      return state.attempt === 1 ? { kind: 'warning', key: CONNECTION_MESSAGE_KEY, title: 'The bridge is not reachable', detail: `${state.reason} The page keeps trying.` } : null;
+    default:
+      return null;
+  }
+}
