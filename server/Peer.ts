@@ -65,15 +65,20 @@ export class Peer {
     return 'sent';
   }
 
-  /** Sends a control message (hello, config, error) unless the socket is backed up. */
-  sendControl(text: string): void {
-    if (this.ws.readyState !== this.ws.OPEN || this.ws.bufferedAmount > this.limits.maxBufferedBytes) return;
+  /**
+   * Sends a control message unless the socket is backed up. State messages (hello, config)
+   * may use twice the frame backlog, so a slow viewer still learns that privacy changed;
+   * error replies use the frame limit, so a client flooding bad messages cannot grow it.
+   */
+  sendControl(text: string, kind: 'state' | 'error' = 'state'): void {
+    const limit = kind === 'state' ? 2 * this.limits.maxBufferedBytes : this.limits.maxBufferedBytes;
+    if (this.ws.readyState !== this.ws.OPEN || this.ws.bufferedAmount > limit) return;
     this.ws.send(text);
   }
 
   /** Sends `{type:'error', code, message}`. */
   sendError(code: ProtocolErrorCode, message: string): void {
-    this.sendControl(encodeMessage({ type: 'error', code, message }));
+    this.sendControl(encodeMessage({ type: 'error', code, message }), 'error');
   }
 
   /** Sends the hello describing this peer's role and room. */
