@@ -41,14 +41,15 @@ export interface PipelineOptions {
 /**
  * Smoothing of the reliable joints before they drive the pose (positions in mm, so beta is in
  * Hz per mm/s): sensor noise grows with distance and its third difference (the jitter metric)
- * is ten to twenty times that of real motion. Two One Euro stages in cascade, each at 1.5 Hz for
- * a still joint and 5.5 Hz at 1 m/s. Measured on eval-clean (docs/evaluation.md): one stage at
- * 1 Hz leaves 141 m/s³ of jitter (truth 38) at 16.5 mm error; two stages at 1.5 Hz give 49 m/s³
- * at 19.2 mm; three stages reach 15 m/s³ but lag fast gestures (24 mm).
+ * is ten to twenty times that of real motion. Three One Euro stages in cascade, each at 2 Hz for
+ * a still joint and 6 Hz at 1 m/s, roll the noise off steeply while keeping the lag of a fast
+ * gesture small. Measured on the eval fixtures (jitter / truth jitter, mpjpe): one stage at 1 Hz
+ * 3.7×, 24.9 mm on eval-clean; two stages at 1 Hz 1.31×, 25.9 mm; three stages at 2 Hz 1.06×,
+ * 26.6 mm (eval-jumps 1.5×, eval-mixed 0.76×). Lower cutoffs lag gestures more than they help.
  */
-export const SENSOR_SMOOTHING: Readonly<OneEuroSettings> = Object.freeze({ minCutoff: 1.5, beta: 0.004, derivativeCutoff: 1 });
+export const SENSOR_SMOOTHING: Readonly<OneEuroSettings> = Object.freeze({ minCutoff: 2, beta: 0.004, derivativeCutoff: 1 });
 /** Filters in cascade: two first-order stages roll noise off twice as steeply for the same lag. */
-export const SENSOR_SMOOTHING_STAGES = 2;
+export const SENSOR_SMOOTHING_STAGES = 3;
 
 /** Frame interval assumed for the first frame and after a gap, seconds (NiTE2 runs at 30 fps). */
 const DEFAULT_DT = 1 / 30;

@@ -1,4 +1,4 @@
-import { BONE_COUNT, BONE_INDEX, BONE_PARENT } from '../skeleton/canonicalSkeleton';
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics } from '../skeleton/forwardKinematics';
 import { SENSED_BONES } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
@@ -23,8 +23,12 @@ export interface Proportions {
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
-/** Time constant of the floor estimate from the head and shoulders, seconds. */
-const FLOOR_TIME_CONSTANT = 1.0;
+/** Cutoff of the low-pass on a heading sensed from the shoulders alone, Hz. */
+const HEADING_CUTOFF = 1.5;
+/** How fast the floor estimate from the head and shoulders may sink, m/s (it rises at once). */
+const FLOOR_DECAY = 0.02;
+/** Lowest hips height of a standing avatar, as a fraction of the standing hips height. */
+const STANDING_FRACTION = 0.95;
 const SENSOR_KEY = -2;
 const ORIGIN: readonly number[] = [0, 0, 0];
 const NO_KEY = -1;
@@ -80,6 +84,8 @@ export class Synthesizer {
   private steps = 0;
   private floorKnown = false;
   private outputHeading = 0;
+  private filteredHeading = 0;
+  private headingKnown = false;
 
   private readonly candidates = new Int32Array(64);
   private readonly distances = new Float64Array(64);
@@ -136,6 +142,7 @@ export class Synthesizer {
     this.historyCount = 0;
     this.floorKnown = false;
     this.floorY = 0;
+    this.headingKnown = false;
     this.sourceKey.fill(NO_KEY);
     this.rootKey = NO_KEY;
     this.offsets.fill(0);
@@ -216,7 +223,15 @@ export class Synthesizer {
     // The segment's hips turn to the user's heading (or keep turning as the segment does).
     const databaseHeading = headingOf(this.databaseLocal, hips * 4);
     let wantedHeading = this.outputHeading;
-    if (observation.headingSensed) wantedHeading = observation.heading;
+    if (observation.headingSensed && observation.boneSensed[hips]) wantedHeading = observation.heading;
+    else if (observation.headingSensed) {
+      // Heading from the shoulder line only (privacy mode): a 36 cm baseline turns the segment's
+      // hips, 18 cm wide, so its noise is low-passed (HEADING_CUTOFF) before it does.
+      if (!this.headingKnown) this.filteredHeading = observation.heading;
+      const alpha = 1 - Math.exp(-2 * Math.PI * HEADING_CUTOFF * dt);
+      this.filteredHeading += Math.atan2(Math.sin(observation.heading - this.filteredHeading), Math.cos(observation.heading - this.filteredHeading)) * alpha;
+      wantedHeading = this.filteredHeading;
+    }
     else if (continuous && this.lastFrame >= 0) wantedHeading = this.outputHeading + (databaseHeading - this.frames.heading(this.lastFrame));
     removeHeading(this.databaseLocal, hips * 4, databaseHeading - wantedHeading, this.databaseLocal, hips * 4);
 
@@ -269,6 +284,8 @@ export class Synthesizer {
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
     }
     this.outputHeading = headingOf(this.world, hips * 4);
+    this.headingKnown = observation.headingSensed;
+    if (!observation.headingSensed || observation.boneSensed[hips]) this.filteredHeading = this.outputHeading;
   }
 
   private clipStartOf(frame: number): number {
@@ -295,17 +312,20 @@ export class Synthesizer {
       const np = neck * 3;
       root[0] = observation.jointPositions[np] - this.positions[neckBone * 3];
       root[2] = observation.jointPositions[np + 2] - this.positions[neckBone * 3 + 2];
-      // The floor under a standing body: where the segment's neck would be above it.
+      // The body hangs from the sensed neck; the floor is where a standing person's feet would
+      // be: the highest such estimate seen lately (sitting lowers the neck, never raises it).
       const neckAboveRoot = this.positions[neckBone * 3 + 1];
-      const standingRoot = this.databaseRoot[1] * scale;
-      const floorSeen = observation.jointPositions[np + 1] - neckAboveRoot - standingRoot;
+      const standingRoot = REST_ROOT_POSITION[1] * scale;
+      const hung = observation.jointPositions[np + 1] - neckAboveRoot;
+      const floorSeen = hung - standingRoot;
       if (!this.floorKnown) {
         this.floorY = floorSeen;
         this.floorKnown = true;
       } else {
-        this.floorY += (floorSeen - this.floorY) * (1 - Math.exp(-dt / FLOOR_TIME_CONSTANT));
+        this.floorY = Math.max(floorSeen, this.floorY - FLOOR_DECAY * dt);
       }
-      root[1] = this.floorY + standingRoot;
+      // A seated (or crouching) user's avatar stands: the hips stay near standing height.
+      root[1] = Math.max(hung, this.floorY + standingRoot * STANDING_FRACTION);
       key = SENSOR_KEY - 1;
     } else {
       // Nothing to anchor to: keep the last root and let the segment move it.

@@ -100,14 +100,20 @@ function joint(out: CanonicalObservation, index: number, target: Vector3): Vecto
   return target.fromArray(out.jointPositions as unknown as number[], index * 3);
 }
 
-/** Orthonormal frame with x along `x` and y as close to `up` as possible → rotation. */
+/**
+ * Orthonormal frame with y along `up` and x as close to `x` as possible → rotation. The up axis
+ * comes from the long trunk baselines (hips → torso → neck, 25–30 cm) and is kept exactly, so
+ * forward kinematics puts the torso and neck where they were sensed; the side axis comes from
+ * the short hip and shoulder lines (18–36 cm) and only sets the twist, so their noise does not
+ * tilt the trunk.
+ */
 function frameRotation(x: Vector3, up: Vector3, target: Quaternion): boolean {
-  xAxis.copy(x);
-  if (xAxis.lengthSq() < 1e-8) return false;
-  xAxis.normalize();
-  yAxis.copy(up).addScaledVector(xAxis, -up.dot(xAxis));
+  yAxis.copy(up);
   if (yAxis.lengthSq() < 1e-8) return false;
   yAxis.normalize();
+  xAxis.copy(x).addScaledVector(yAxis, -x.dot(yAxis));
+  if (xAxis.lengthSq() < 1e-8) return false;
+  xAxis.normalize();
   zAxis.crossVectors(xAxis, yAxis);
   target.setFromRotationMatrix(basis.makeBasis(xAxis, yAxis, zAxis));
   return true;
