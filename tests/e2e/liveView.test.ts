@@ -113,6 +113,11 @@ describe('live view (browser)', () => {
     expect((await app.state()).view).toMatchObject({ ui: false, mirror: true, framing: 'upper', stats: true });
   }, E2E_TEST_TIMEOUT_MS);
 
+  it('must have logged no console error while in use', async () => {
+    expect(app.problems.pageErrors).toEqual([]);
+    expect(app.problems.consoleErrors).toEqual([]);
+  }, E2E_TEST_TIMEOUT_MS);
+
   it('must show the disconnect with a retry countdown when the bridge goes away', async () => {
     await app.page.keyboard.press('h');
     await waitForVisibility(app.page, '#ui', true);
