@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { BridgeConnection, describeClose } from '../../src/client/connection';
+import { BridgeConnection } from '../../src/client/connection';
+import { describeClose } from '../../src/client/describeClose';
 import type { ConnectionState } from '../../src/client/connectionState';
 import { describeConnectionState } from '../../src/client/connectionState';
 import { encodeFrameMessage } from '../../src/protocol/encodeMessage';

@@ -101,6 +101,7 @@ describe('synthesis in the page (browser)', () => {
               screenshotTaken = true;
               // A pointer movement brings back the control bar, which fades while the pointer rests.
               await app.page.mouse.move(700, 300);
+              await app.page.waitForTimeout(500);
               await app.page.screenshot({ path: join(REPO_ROOT, 'docs/screenshots/overlay.png') });
             }
           }
