@@ -43,8 +43,15 @@ export class Peer {
   private messageTokens: number;
   private tokensUpdatedAt: number;
 
-  constructor(ws: WebSocket, room: Room, limits: PeerLimits, now: number) {
+  /**
+   * The connection comes from this machine (a loopback address): the person at the sensor.
+   * Such a viewer may switch privacy for a room fed by the bridge's own source.
+   */
+  readonly local: boolean;
+
+  constructor(ws: WebSocket, room: Room, limits: PeerLimits, now: number, local = false) {
     this.ws = ws;
+    this.local = local;
     this.room = room;
     this.limits = limits;
     this.messageTokens = limits.messageRatePerSecond;

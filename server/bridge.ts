@@ -15,6 +15,7 @@ import { createThrottledLog, stderrLog, type Log } from './log';
 import { isOriginAllowed } from './originPolicy';
 import { CLOSE_GRACE_MS, Peer, type PeerLimits } from './Peer';
 import { applyPrivacy } from './privacy';
+import { isLoopbackAddress } from './loopback';
 import { createRecorder, type Recorder } from './recorder';
 import { Room } from './Room';
 import type { SkeletonSource } from './sources/SkeletonSource';
@@ -159,13 +160,13 @@ export async function startBridge(options: BridgeOptions = {}): Promise<BridgeHa
     setTimeout(() => ws.terminate(), CLOSE_GRACE_MS).unref();
   };
 
-  const onConnection = (ws: WebSocket, roomName: string | null): void => {
+  const onConnection = (ws: WebSocket, roomName: string | null, local: boolean): void => {
     ws.on('error', (error) => socketErrorLog(`socket: ${(error as NodeJS.ErrnoException).code ?? ''} ${error.message}`.trim()));
     if (peers.size >= maxViewers) return refuse(ws, 'SERVER_FULL', `the bridge accepts at most ${maxViewers} connections`, CLOSE_CODES.TRY_AGAIN_LATER, 'too many connections');
     if (roomName === null || !isValidRoomName(roomName)) {
       return refuse(ws, 'BAD_ROOM', 'room names are 1-64 characters of A-Z a-z 0-9 _ -', CLOSE_CODES.BAD_ROOM, 'invalid room name');
     }
-    const peer = new Peer(ws, roomNamed(roomName), limits, Date.now());
+    const peer = new Peer(ws, roomNamed(roomName), limits, Date.now(), local);
     peers.add(peer);
     peer.room.viewers.add(peer);
     ws.on('message', (data, isBinary) => handleMessage(peer, data, isBinary));
@@ -190,7 +191,7 @@ export async function startBridge(options: BridgeOptions = {}): Promise<BridgeHa
     if (!isOriginAllowed(request, allowedOrigins)) return refuseUpgrade(socket, 403, 'Forbidden');
     const roomParam = url.searchParams.getAll('room');
     const roomName = roomParam.length === 0 ? DEFAULT_ROOM : roomParam.length === 1 ? roomParam[0] : null;
-    wss.handleUpgrade(request, socket, head, (ws) => onConnection(ws, roomName));
+    wss.handleUpgrade(request, socket, head, (ws) => onConnection(ws, roomName, isLoopbackAddress(request.socket.remoteAddress)));
   });
 
   const stopHeartbeat = startHeartbeat(peers, options.heartbeatMs ?? 15_000, () => counters.heartbeatTerminations++);

@@ -31,7 +31,8 @@ function tokenMatches(expected: string, given: string | undefined): boolean {
 
 /**
  * Creates the handler for every message a client sends: rate limit, decode, role checks,
- * hello (publisher token), frame (publisher only), config (publisher only). A bad message is
+ * hello (publisher token), frame (publisher only), config (publisher, or a loopback viewer of
+ * the bridge's own source). A bad message is
  * answered with an error; too many within the window close the connection with 4002.
  */
 export function createClientMessageHandler(context: ClientMessageContext): (peer: Peer, data: RawData, isBinary: boolean) => void {
@@ -94,7 +95,11 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
         counters.framesFromPublishers++;
         return context.publish(peer.room, message.frame);
       case 'config':
-        if (peer.role !== 'publisher') return reject(peer, 'NOT_ALLOWED', "only the room's publisher may change its config");
+        // The sender decides what leaves its machine: the room's publisher, or a page on the
+        // bridge's own machine watching the bridge's own source (the privacy switch).
+        if (peer.role !== 'publisher' && !(peer.local && peer.room.localSource !== null)) {
+          return reject(peer, 'NOT_ALLOWED', "only the room's publisher, or a page on the sensor's own computer, may change its config");
+        }
         peer.room.privacyFlag = message.privacy;
         return peer.room.announceConfig();
       default: {

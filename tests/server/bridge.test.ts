@@ -107,11 +107,30 @@ describe('bridge', () => {
     expect(await late.waitFor((m) => m.type === 'hello')).toMatchObject({ privacy: true });
   });
 
-  it('must answer a viewer that sends frames or config with NOT_ALLOWED and keep it connected', async () => {
+  it('must let a page on the sensor computer switch privacy for the local source, for every viewer', async () => {
+    const b = await start();
+    const sender = await connectClient(b.socketUrl);
+    const other = await connectClient(b.socketUrl);
+    await sender.waitFor((m) => m.type === 'hello');
+    sender.send({ type: 'config', privacy: true });
+    expect(await other.waitFor((m) => m.type === 'config')).toEqual({ type: 'config', room: 'default', privacy: true });
+    source.emit(makeFrame(3, 0));
+    const frame = (await other.waitFor(isFrame)).frame as { users: { joints: unknown[] }[] };
+    expect(frame.users[0].joints.slice(8)).toEqual(Array(7).fill(null));
+    sender.send({ type: 'config', privacy: false });
+    await until(() => other.messages.filter((m) => m.type === 'config').length === 2);
+    expect(other.messages.filter((m) => m.type === 'config').at(-1)).toMatchObject({ privacy: false });
+  });
+
+  it('must answer a viewer that sends frames, or config for a room it does not feed, with NOT_ALLOWED and keep it connected', async () => {
     const b = await start();
     const viewer = await connectClient(b.socketUrl);
+    const remoteRoomViewer = await connectClient(`${b.socketUrl}?room=studio`);
+    remoteRoomViewer.send({ type: 'config', privacy: false });
+    await remoteRoomViewer.waitFor((m) => m.type === 'error');
+    expect(remoteRoomViewer.messages.find((m) => m.type === 'error')?.code).toBe('NOT_ALLOWED');
     viewer.send({ type: 'frame', frame: makeFrame(0, 0) });
-    viewer.send({ type: 'config', privacy: false });
+    viewer.send({ type: 'frame', frame: makeFrame(1, 0) });
     await until(() => viewer.messages.filter((m) => m.type === 'error').length === 2);
     expect(viewer.messages.filter((m) => m.type === 'error').map((m) => m.code)).toEqual(['NOT_ALLOWED', 'NOT_ALLOWED']);
     source.emit(makeFrame(0, 0));
