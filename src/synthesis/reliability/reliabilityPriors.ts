@@ -9,11 +9,12 @@ import { bodyCentre } from './bodyMotion';
 /**
  * What the reliability cues take from the segment database beyond its `limits` and `coverage`
  * blocks, computed once per database (construction time, allocates; cached per database):
- *   meanLocal      [B×4]  time-averaged local rotation of each bone; used for bones the sensor never
- *                         determines that sit between sensed ones (the shoulders, whose CMU clavicle
- *                         barely moves), to turn world rotations into parent frames
- *   jumpLimits     [15]   p99.9 over the database of each sensor joint's displacement in one frame
- *                         relative to the body centre (bodyMotion.ts), metres, canonical proportions
+ *   meanLocal      [B×4]  time-averaged local rotation of the clavicles (identity for the other
+ *                         bones): a parent the sensor did not determine this frame (no neck: no
+ *                         clavicle) between sensed bones, to turn world rotations into parent frames
+ *   jumpLimits     [15]   p99.9 of each sensor joint's displacement in one frame relative to the body
+ *                         centre (bodyMotion.ts), metres, canonical proportions, over up to
+ *                         JUMP_LIMIT_SAMPLES consecutive frame pairs spread evenly over the database
  */
 export interface ReliabilityPriors {
   readonly meanLocal: Float32Array;
@@ -32,60 +33,62 @@ export function reliabilityPriors(database: SegmentDatabase): ReliabilityPriors 
   return priors;
 }
 
-/** Quantile of a sorted copy. */
+/** Quantile of the values (sorted in place). */
 function quantile(values: Float32Array, p: number): number {
   if (values.length === 0) return 0;
-  const sorted = Float32Array.from(values).sort();
+  const sorted = values.sort();
   return sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))];
 }
 
+/** Frame pairs sampled for the jump limits (evenly over the database; a 1M-frame database stays cheap). */
+export const JUMP_LIMIT_SAMPLES = 6000;
+/** Bones the sensor may leave out between sensed ones (the clavicles, when the neck is missing). */
+const BETWEEN_BONES = [BONE_INDEX.leftShoulder, BONE_INDEX.rightShoulder];
+
 function computePriors(database: SegmentDatabase): ReliabilityPriors {
   const frames = database.frames;
-  const decoded = new Float32Array(frames * BONE_COUNT * 4);
-  for (let f = 0; f < frames; f++) {
-    for (let b = 0; b < BONE_COUNT; b++) decodeRotation(database.rotations, (f * BONE_COUNT + b) * ROTATION_BYTES, decoded, (f * BONE_COUNT + b) * 4);
-  }
   const meanLocal = new Float32Array(BONE_COUNT * 4);
-  for (let b = 0; b < BONE_COUNT; b++) {
-    if (frames === 0) {
-      meanLocal[b * 4 + 3] = 1;
-      continue;
-    }
-    averageQuaternions(decoded, b * 4, frames, BONE_COUNT * 4, meanLocal, b * 4);
+  for (let b = 0; b < BONE_COUNT; b++) meanLocal[b * 4 + 3] = 1;
+  const one = new Float32Array(frames * 4);
+  for (const bone of BETWEEN_BONES) {
+    if (frames === 0) break;
+    for (let f = 0; f < frames; f++) decodeRotation(database.rotations, (f * BONE_COUNT + bone) * ROTATION_BYTES, one, f * 4);
+    averageQuaternions(one, 0, frames, 4, meanLocal, bone * 4);
   }
-  // The root's mean world rotation is meaningless (heading); keep identity.
-  meanLocal.fill(0, BONE_INDEX.hips * 4, BONE_INDEX.hips * 4 + 3);
-  meanLocal[BONE_INDEX.hips * 4 + 3] = 1;
 
+  // Consecutive frame pairs inside clips, JUMP_LIMIT_SAMPLES of them spread evenly.
+  const pairs: number[] = [];
+  for (let c = 0; c < database.clips; c++) {
+    for (let f = database.clipRanges[c * 2]; f + 1 < database.clipRanges[c * 2 + 1]; f++) pairs.push(f);
+  }
+  const step = Math.max(1, pairs.length / JUMP_LIMIT_SAMPLES);
+  const rotations = new Float32Array(BONE_COUNT * 4);
   const positions = new Float32Array(BONE_COUNT * 3);
   const world = new Float32Array(BONE_COUNT * 4);
   const root = new Float32Array(3);
-  const current = new Float32Array(SENSOR_JOINT_COUNT * 3);
-  const previous = new Float32Array(SENSOR_JOINT_COUNT * 3);
+  const joints = [new Float32Array(SENSOR_JOINT_COUNT * 3), new Float32Array(SENSOR_JOINT_COUNT * 3)];
+  const centres = [new Float64Array(3), new Float64Array(3)];
   const usable = new Uint8Array(SENSOR_JOINT_COUNT).fill(1);
-  const centre = new Float64Array(3);
-  const previousCentre = new Float64Array(3);
-  const displacements: number[][] = Array.from({ length: SENSOR_JOINT_COUNT }, () => []);
-  for (let c = 0; c < database.clips; c++) {
-    const start = database.clipRanges[c * 2];
-    const stop = database.clipRanges[c * 2 + 1];
-    for (let f = start; f < stop; f++) {
+  const samples = Math.floor(pairs.length / step);
+  const displacements = Array.from({ length: SENSOR_JOINT_COUNT }, () => new Float32Array(samples));
+  for (let k = 0; k < samples; k++) {
+    const first = pairs[Math.floor(k * step)];
+    for (let i = 0; i < 2; i++) {
+      const f = first + i;
+      for (let b = 0; b < BONE_COUNT; b++) decodeRotation(database.rotations, (f * BONE_COUNT + b) * ROTATION_BYTES, rotations, b * 4);
       for (let axis = 0; axis < 3; axis++) root[axis] = database.rootPositions[f * 3 + axis] / 1000;
-      forwardKinematics(decoded, root, REST_OFFSETS, positions, world, f * BONE_COUNT * 4);
-      sensorJointPositions(positions, world, current);
-      bodyCentre(current, usable, centre);
-      if (f > start) {
-        const bx = centre[0] - previousCentre[0];
-        const by = centre[1] - previousCentre[1];
-        const bz = centre[2] - previousCentre[2];
-        for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-          displacements[j].push(Math.hypot(current[j * 3] - previous[j * 3] - bx, current[j * 3 + 1] - previous[j * 3 + 1] - by, current[j * 3 + 2] - previous[j * 3 + 2] - bz));
-        }
-      }
-      previous.set(current);
-      previousCentre.set(centre);
+      forwardKinematics(rotations, root, REST_OFFSETS, positions, world);
+      sensorJointPositions(positions, world, joints[i]);
+      bodyCentre(joints[i], usable, centres[i]);
+    }
+    const [a, b] = joints;
+    const bx = centres[1][0] - centres[0][0];
+    const by = centres[1][1] - centres[0][1];
+    const bz = centres[1][2] - centres[0][2];
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+      displacements[j][k] = Math.hypot(b[j * 3] - a[j * 3] - bx, b[j * 3 + 1] - a[j * 3 + 1] - by, b[j * 3 + 2] - a[j * 3 + 2] - bz);
     }
   }
-  const jumpLimits = Float32Array.from(displacements, (list) => quantile(Float32Array.from(list), 0.999));
+  const jumpLimits = Float32Array.from(displacements, (list) => quantile(list, 0.999));
   return { meanLocal, jumpLimits };
 }
