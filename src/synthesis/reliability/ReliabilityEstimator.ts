@@ -1,6 +1,5 @@
-import { BONE_COUNT, BONE_INDEX, BONE_PARENT, type CanonicalBoneName } from '../../skeleton/canonicalSkeleton';
-import { SENSOR_INDEX, SENSOR_JOINT_COUNT, SENSOR_PARENT, type SensorJointName } from '../../skeleton/sensorJoints';
-import { SENSED_BONES } from '../../skeleton/sensorMapping';
+import { BONE_COUNT, BONE_PARENT } from '../../skeleton/canonicalSkeleton';
+import { SENSOR_JOINT_COUNT } from '../../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../../database/SegmentDatabase';
 import { BodyProportions } from '../bodyProportions';
 import type { SensorFrame } from '../sensorFrame';
@@ -9,15 +8,16 @@ import { bodyCentre } from './bodyMotion';
 import { jointNoiseSigma } from './depthNoise';
 import { boneLengthCue, EDGE_COUNT, EDGE_JOINTS, EdgeLengths } from './boneLengthCue';
 import { boneDirections } from './boneDirections';
-import { continuityCue } from './continuityCue';
+import { continuityCue, type ContinuityLimits } from './continuityCue';
 import { buildCoverageDistance, COVERAGE_CELL_ANGLE, coverageCue } from './coverageCue';
 import { edgeBlame } from './edgeBlame';
 import { hierarchyCue } from './hierarchyCue';
 import { HingeMemory, hingeCue } from './hingeCue';
 import { Hysteresis } from './hysteresis';
 import { interferenceCue, mergedArmCue } from './interferenceCue';
-import { JumpMemory, jumpCue } from './jumpCue';
-import { SwapMemory, swapCue } from './swapCue';
+import { JumpMemory, jumpCue, type JumpSettings } from './jumpCue';
+import { SwapMemory, swapCue, type SwapSettings } from './swapCue';
+import { BONE_EDGE, BONE_EDGE_ANY, BONE_JOINTS, COVERAGE_BLAME, LEFT_FOREARM_EDGE, PARENT_EDGE, RIGHT_FOREARM_EDGE, TRUNK_OF } from './reliabilityTables';
 import { observedLocalRotations } from './localRotations';
 import { DEFAULT_RELIABILITY_OPTIONS, type ReliabilityOptions } from './reliabilityOptions';
 import { reliabilityPriors, type ReliabilityPriors } from './reliabilityPriors';
@@ -61,75 +61,6 @@ export interface ReliabilityCues {
   readonly score: Float32Array;
 }
 
-/** Joints that define each bone's rotation (for "was this bone trusted last frame"). */
-function definingJoints(bone: number): [number, number] {
-  const name = Object.keys(BONE_INDEX).find((key) => BONE_INDEX[key as CanonicalBoneName] === bone) as CanonicalBoneName;
-  if (name === 'hips') return [SENSOR_INDEX.leftHip, SENSOR_INDEX.rightHip];
-  if (name === 'spine' || name === 'chest' || name === 'upperChest') return [SENSOR_INDEX.torso, SENSOR_INDEX.neck];
-  const sensed = SENSED_BONES.find((entry) => entry.bone === name);
-  return sensed ? [SENSOR_INDEX[sensed.from], SENSOR_INDEX[sensed.to]] : [-1, -1];
-}
-
-function edgeBetween(a: number, b: number): number {
-  for (let e = 0; e < EDGE_COUNT; e++) {
-    const x = EDGE_JOINTS[e * 2];
-    const y = EDGE_JOINTS[e * 2 + 1];
-    if ((x === a && y === b) || (x === b && y === a)) return e;
-  }
-  return -1;
-}
-
-/** [B×2] defining joints per bone (−1 when the sensor never gives the bone). */
-const BONE_JOINTS: Int8Array = Int8Array.from(Array.from({ length: BONE_COUNT }, (_, bone) => definingJoints(bone)).flat());
-
-/** Bones whose continuity counts as evidence on their length edge: the limb bones and the neck. */
-const CONTINUITY_BONES: readonly CanonicalBoneName[] = ['neck', 'leftUpperArm', 'leftLowerArm', 'rightUpperArm', 'rightLowerArm', 'leftUpperLeg', 'leftLowerLeg', 'rightUpperLeg', 'rightLowerLeg'];
-/** [B] the length edge between a bone's defining joints, or −1. */
-const BONE_EDGE_ANY: Int8Array = Int8Array.from({ length: BONE_COUNT }, (_, bone) => (BONE_JOINTS[bone * 2] < 0 ? -1 : edgeBetween(BONE_JOINTS[bone * 2], BONE_JOINTS[bone * 2 + 1])));
-/** [B] the edge a bone's continuity is evidence on, or −1. */
-const BONE_EDGE: Int8Array = Int8Array.from({ length: BONE_COUNT }, (_, bone) => (CONTINUITY_BONES.some((name) => BONE_INDEX[name] === bone) ? BONE_EDGE_ANY[bone] : -1));
-
-/**
- * Joint an uncovered bone direction blames: the hinge joint of the limb (knee, elbow). A thigh
- * or upper arm pointing where no one's does has its end misplaced; a shin or forearm bent the
- * impossible way has an ambiguous knee or elbow (the classic "knee flip" of depth trackers),
- * while the foot or hand at its end is where the depth image shows it. Trunk bones and the neck
- * blame nobody: their directions come from several joints, and a held-out person's head tilt is
- * often outside the database's cells (docs/reliability.md).
- */
-const COVERAGE_BLAME_NAMES: Partial<Record<CanonicalBoneName, SensorJointName[]>> = {
-  leftUpperArm: ['leftElbow'],
-  rightUpperArm: ['rightElbow'],
-  leftLowerArm: ['leftElbow'],
-  rightLowerArm: ['rightElbow'],
-  leftUpperLeg: ['leftKnee'],
-  rightUpperLeg: ['rightKnee'],
-  leftLowerLeg: ['leftKnee'],
-  rightLowerLeg: ['rightKnee'],
-};
-/** [B×2] joints blamed by an uncovered bone, −1 = none. */
-const COVERAGE_BLAME: Int8Array = Int8Array.from(
-  Array.from({ length: BONE_COUNT }, (_, bone) => {
-    const name = Object.keys(BONE_INDEX).find((key) => BONE_INDEX[key as CanonicalBoneName] === bone) as CanonicalBoneName;
-    const joints = COVERAGE_BLAME_NAMES[name] ?? [];
-    return [joints[0] ? SENSOR_INDEX[joints[0]] : -1, joints[1] ? SENSOR_INDEX[joints[1]] : -1];
-  }).flat(),
-);
-
-/** [B] the trunk bone a limb bone's frame hangs from (chest for arms, hips for legs), or −1. */
-const TRUNK_OF: Int8Array = Int8Array.from({ length: BONE_COUNT }, (_, bone) => {
-  const name = Object.keys(BONE_INDEX).find((key) => BONE_INDEX[key as CanonicalBoneName] === bone) as CanonicalBoneName;
-  if (/(UpperArm|LowerArm)$/.test(name)) return BONE_INDEX.chest;
-  if (/(UpperLeg|LowerLeg)$/.test(name)) return BONE_INDEX.hips;
-  return -1;
-});
-
-/** [15] edge between each joint and its SENSOR_PARENT, or −1. */
-const PARENT_EDGE: Int8Array = Int8Array.from({ length: SENSOR_JOINT_COUNT }, (_, joint) => (SENSOR_PARENT[joint] < 0 ? -1 : edgeBetween(joint, SENSOR_PARENT[joint])));
-
-const LEFT_FOREARM_EDGE = edgeBetween(SENSOR_INDEX.leftElbow, SENSOR_INDEX.leftHand);
-const RIGHT_FOREARM_EDGE = edgeBetween(SENSOR_INDEX.rightElbow, SENSOR_INDEX.rightHand);
-
 /** Score given to joints that are not candidates (inferred or unusable): they can never pass. */
 const NOT_A_CANDIDATE = Infinity;
 
@@ -148,6 +79,10 @@ export class ReliabilityEstimator {
   readonly options: ReliabilityOptions;
 
   private readonly database: SegmentDatabase;
+  // Settings objects of the cues, built once (the per-frame path allocates nothing).
+  private readonly continuitySettings: ContinuityLimits;
+  private readonly jumpSettings: JumpSettings;
+  private readonly swapSettings: SwapSettings;
   private readonly priors: ReliabilityPriors;
   private readonly coverageDistance: Uint8Array;
   private readonly edgeLengths = new EdgeLengths();
@@ -186,6 +121,19 @@ export class ReliabilityEstimator {
     this.proportions = proportions;
     this.priors = reliabilityPriors(database);
     this.coverageDistance = buildCoverageDistance(database.coverage, this.options.coverageMinCount);
+    const o = this.options;
+    this.continuitySettings = { limits: database.limits, speedMargin: o.speedMargin, accelerationMargin: o.accelerationMargin, speedFloor: this.speedFloor, accelerationFloor: this.accelerationFloor };
+    this.jumpSettings = {
+      limits: this.priors.jumpLimits,
+      limitFps: database.fps,
+      margin: o.jumpMargin,
+      noiseSigmas: o.jumpNoiseSigmas,
+      absolute: o.jumpAbsolute,
+      returnFraction: o.jumpReturnFraction,
+      maxFrames: o.jumpMaxFrames,
+      referenceFrames: o.jumpReferenceFrames,
+    };
+    this.swapSettings = { minimumSeparation: o.swapSeparation, crossedFraction: o.swapCrossedFraction, maxFrames: o.swapMaxFrames };
     this.cues = {
       tracking: new Uint8Array(SENSOR_JOINT_COUNT),
       speed: new Float32Array(BONE_COUNT),
@@ -265,28 +213,9 @@ export class ReliabilityEstimator {
       this.accelerationFloor[bone] = o.accelerationNoiseSigmas * angle * perFrame * perFrame;
     }
     boneDirections(this.local, this.trusted, this.direction);
-    continuityCue(this.direction, this.trusted, this.previousDirection, this.previousTrusted, this.omega, this.omegaValid, dt, {
-      limits: this.database.limits,
-      speedMargin: o.speedMargin,
-      accelerationMargin: o.accelerationMargin,
-      speedFloor: this.speedFloor,
-      accelerationFloor: this.accelerationFloor,
-    }, cues.speed, cues.acceleration);
-    swapCue(positions, this.centre, this.previousPositions, this.previousCentre, candidate, this.previousCandidate, {
-      minimumSeparation: o.swapSeparation,
-      crossedFraction: o.swapCrossedFraction,
-      maxFrames: o.swapMaxFrames,
-    }, this.swapMemory, cues.swap, this.exchanged);
-    jumpCue(positions, this.centre, this.previousPositions, this.previousCentre, candidate, this.reliableRun, this.previousCandidate, this.exchanged, dt, depth, {
-      limits: this.priors.jumpLimits,
-      limitFps: this.database.fps,
-      margin: o.jumpMargin,
-      noiseSigmas: o.jumpNoiseSigmas,
-      absolute: o.jumpAbsolute,
-      returnFraction: o.jumpReturnFraction,
-      maxFrames: o.jumpMaxFrames,
-      referenceFrames: o.jumpReferenceFrames,
-    }, this.jumpMemory, cues.jump, this.returned);
+    continuityCue(this.direction, this.trusted, this.previousDirection, this.previousTrusted, this.omega, this.omegaValid, dt, this.continuitySettings, cues.speed, cues.acceleration);
+    swapCue(positions, this.centre, this.previousPositions, this.previousCentre, candidate, this.previousCandidate, this.swapSettings, this.swapMemory, cues.swap, this.exchanged);
+    jumpCue(positions, this.centre, this.previousPositions, this.previousCentre, candidate, this.reliableRun, this.previousCandidate, this.exchanged, dt, depth, this.jumpSettings, this.jumpMemory, cues.jump, this.returned);
 
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.steady[j] = candidate[j] === 1 && cues.jump[j] < 1 && cues.swap[j] < 1 ? 1 : 0;
 

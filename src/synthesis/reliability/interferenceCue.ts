@@ -72,21 +72,27 @@ export function interferenceCue(positions: Float32Array, candidate: Uint8Array, 
 }
 
 /**
+ * Forearm length score under which a forearm still "fits" (a quarter of the length tolerance):
+ * measured on the interference scenario, 0.2 → 0.4 trades merged elbows caught for true elbows
+ * of a merged hand pulled in wrongly; 1 (the length test itself) pulled in most of them.
+ */
+export const MERGED_FOREARM_FIT = 0.25;
+
+/**
  * An arm merged into the body is pulled in as a whole: when a hand is inside a capsule and its
- * forearm still has its length (`forearmLengthScore` < 1), the elbow came with it, because the
+ * forearm still has its length (length score < MERGED_FOREARM_FIT), the elbow came with it, because the
  * true elbow and a hand moved onto the body would not keep the forearm's length. Raises the
  * elbow's score in `score` [15] to the hand's. Allocates nothing.
  *
  * @param jumped [15] joints a jump or swap explains (a hand that jumped into the hip pulls nothing)
  * @param leftForearmLengthScore the elbow–hand length score, left (and right)
  */
-const FITS = 0.25;
 export function mergedArmCue(score: Float32Array, candidate: Uint8Array, jumped: Uint8Array, leftForearmLengthScore: number, rightForearmLengthScore: number): void {
   for (let side = 0; side < 2; side++) {
     const hand = side === 0 ? J.leftHand : J.rightHand;
     const elbow = side === 0 ? J.leftElbow : J.rightElbow;
     const forearm = side === 0 ? leftForearmLengthScore : rightForearmLengthScore;
-    if (candidate[hand] !== 1 || candidate[elbow] !== 1 || jumped[hand] === 1 || score[hand] < 1 || forearm >= FITS) continue;
+    if (candidate[hand] !== 1 || candidate[elbow] !== 1 || jumped[hand] === 1 || score[hand] < 1 || forearm >= MERGED_FOREARM_FIT) continue;
     if (score[hand] > score[elbow]) score[elbow] = score[hand];
   }
 }
