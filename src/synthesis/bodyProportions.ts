@@ -159,8 +159,17 @@ export class BodyProportions {
     let n = 0;
     for (let m = 0; m < MEASUREMENT_COUNT; m++) if (this.measured[m] === 1) this.sortScratch[n++] = this.ratios[m];
     if (n > 0) {
-      const values = this.sortScratch.subarray(0, n);
-      values.sort();
+      // Insertion sort of the n ratios in place (no subarray view: nothing is allocated).
+      const values = this.sortScratch;
+      for (let i = 1; i < n; i++) {
+        const value = values[i];
+        let k = i - 1;
+        while (k >= 0 && values[k] > value) {
+          values[k + 1] = values[k];
+          k--;
+        }
+        values[k + 1] = value;
+      }
       this.scale = n % 2 === 1 ? values[(n - 1) / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
     }
     for (let bone = 0; bone < BONE_COUNT; bone++) {
