@@ -83,7 +83,7 @@ if (scene === null) {
       const notice = connectionNotice(state);
       if (notice === 'clear') messages.clear(CONNECTION_MESSAGE_KEY);
       else if (notice !== null) messages.show(notice);
-      if (state.kind === 'disconnected' || state.kind === 'failed') privacy.bridgeSaid(null);
+      if (state.kind === 'disconnected' || state.kind === 'failed') privacy.disconnected();
     },
     onFrame: (message, receivedAt) => {
       markMilestone('first-frame');
@@ -91,9 +91,10 @@ if (scene === null) {
     },
     onHello: (hello) => {
       markMilestone('socket-hello');
-      privacy.bridgeSaid(hello.privacy);
+      privacy.bridgeHello(hello.privacy);
     },
-    onConfig: (config) => privacy.bridgeSaid(config.privacy),
+    onConfig: (config) => privacy.bridgeConfig(config.privacy),
+    onConfigRefused: () => privacy.bridgeRefused(),
     onServerError: (error) => messages.show({ kind: 'error', key: `bridge:${error.code}`, title: 'The bridge refused a request', detail: `${error.message} (${error.code}).` }),
     onDecodeError: (error) => messages.show({ kind: 'warning', key: 'decode', title: 'Dropped a message from the bridge', detail: `${error.message} (${error.code}). The page and the bridge may be from different releases.`, timeoutMs: 10_000 }),
   });

@@ -101,7 +101,7 @@ async function main(): Promise<void> {
     const read = () => page.evaluate(() => {
       const hook = (window as HookWindow).__hoten!;
       const stats = hook.stats();
-      return { total: stats.mainThreadMsTotal, frames: stats.framesPosed, poses: stats.posesReceived, dropped: stats.droppedFrames, latency: hook.latency() };
+      return { total: stats.mainThreadMsTotal, frames: stats.framesPosed, poses: stats.posesReceived, dropped: stats.droppedFrames, latency: hook.latency(), roundTrip: [stats.workerRoundTripP50Ms, stats.workerRoundTripP99Ms], workerMs: stats.workerMs };
     });
     const before = await read();
     log(`measuring for ${seconds} s ...`);
@@ -118,6 +118,7 @@ async function main(): Promise<void> {
       main_thread_ms_per_frame: round((after.total - before.total) / frames, 3),
       sensor_to_pose_ms: { p50: round(percentileOf(latency, 50), 1), p99: round(percentileOf(latency, 99), 1) },
     };
+    log(`of which the worker round trip (frame on the main thread → pose back) p50 ${after.roundTrip[0]} ms, p99 ${after.roundTrip[1]} ms; worker ${after.workerMs.toFixed(2)} ms per frame`);
     log(`${frames} posed display frames (${(frames / seconds).toFixed(1)} fps), ${after.poses - before.poses} poses, ${after.dropped - before.dropped} frames dropped before the worker; ${width}×${height}, avatar ${state.avatar.source}`);
     if (values.json === true) {
       process.stdout.write(`${JSON.stringify(result)}\n`);

@@ -29,6 +29,9 @@ export interface StatsSnapshot {
   /** Date.now() − sentAt when a pose arrived on the main thread: p50 and p99 of the recent ones. */
   readonly sensorToPoseP50Ms: number;
   readonly sensorToPoseP99Ms: number;
+  /** Of that, the worker's round trip (frame posted → pose back on the main thread): p50 and p99. */
+  readonly workerRoundTripP50Ms: number;
+  readonly workerRoundTripP99Ms: number;
 }
 
 /**
@@ -48,14 +51,22 @@ export class FrameStats {
   mainThreadMsTotal = 0;
   /** Sensor-to-pose latency at arrival on the main thread. */
   readonly sensorToPose = new LatencySamples(4096);
+  /** Main-thread receipt of the frame → the pose back from the worker, ms. */
+  readonly workerRoundTrip = new LatencySamples(4096);
   posesReceived = 0;
   framesPosed = 0;
   firstPosedFrameAt: number | null = null;
 
-  /** A pose arrived from the worker. `wallNow` is Date.now(); `sentAt` the bridge's, if any. */
-  notePose(workerMs: number, sentAt: number | undefined, wallNow: number): void {
+  /**
+   * A pose arrived from the worker.
+   *
+   * @param wallNow Date.now() at arrival; `sentAt` is the bridge's, if any.
+   * @param roundTripMs performance.now() at arrival − the frame's receivedAt.
+   */
+  notePose(workerMs: number, sentAt: number | undefined, wallNow: number, roundTripMs: number): void {
     this.posesReceived++;
     this.worker.add(workerMs);
+    this.workerRoundTrip.add(roundTripMs);
     if (sentAt !== undefined) this.sensorToPose.add(wallNow - sentAt);
   }
 
@@ -103,6 +114,8 @@ export class FrameStats {
       mainThreadMsTotal: this.mainThreadMsTotal,
       sensorToPoseP50Ms: this.sensorToPose.percentile(50),
       sensorToPoseP99Ms: this.sensorToPose.percentile(99),
+      workerRoundTripP50Ms: this.workerRoundTrip.percentile(50),
+      workerRoundTripP99Ms: this.workerRoundTrip.percentile(99),
     };
   }
 }

@@ -7,7 +7,7 @@ import { describePrivacy, type PrivacyStatus } from './privacyStatus';
 
 /** What privacy mode talks to. */
 export interface PrivacyTargets {
-  /** Sends `{type:'config', privacy}` to the bridge; false when the protocol does not allow it (viewers). */
+  /** Sends `{type:'config', privacy}` to the bridge; false when not connected or already refused. */
   sendToBridge(privacy: boolean): boolean;
   /** Tells the synthesis worker. */
   configureWorker(config: Partial<SynthesisConfig>): void;
@@ -16,23 +16,40 @@ export interface PrivacyTargets {
   report(message: UserMessage): void;
 }
 
+/** Key of privacy messages in the message area. */
+const MESSAGE_KEY = 'privacy';
+
 /**
- * The privacy switch (button, key P, ?privacy=1). Privacy is in effect in the worker when the
- * page asks for it or the bridge already applies it. The switch also asks the bridge, where
- * the protocol allows that (only a room's publisher may send config; this page is a viewer),
- * and otherwise says plainly that the bridge still streams the full body and how to change it.
+ * The privacy switch (button, key P, ?privacy=1) and what follows from it.
+ *
+ * The switch is the room's privacy where the bridge lets this page set it (docs/protocol.md:
+ * the room's publisher, or a page on the sensor's own computer for the bridge's own source):
+ * a change is sent as config, a request made before connecting is sent after the hello, and
+ * the room's privacy announced by the bridge moves the switch (another page may have set it).
+ * Privacy is never turned off on the page's own initiative.
+ *
+ * Where the bridge refuses (NOT_ALLOWED), the switch works on this page only: the hidden
+ * joints, though received, are dropped before the worker (prepareUser), and a message says
+ * that the bridge still streams the full body and where privacy can be switched.
+ *
+ * The worker gets privacy whenever it is asked for here or applied by the bridge.
  */
 export class PrivacyMode {
   private bridgePrivacy: boolean | null = null;
+  private refused = false;
+  /** The privacy this page last sent, until the bridge's answer. */
+  private sent: boolean | null = null;
+  /** Set while the store follows the bridge, so that the change is not sent back. */
+  private following = false;
+  private workerPrivacy: boolean | null = null;
   private readonly store: AppStore;
   private readonly targets: PrivacyTargets;
-  private workerPrivacy: boolean | null = null;
 
   constructor(store: AppStore, targets: PrivacyTargets) {
     this.store = store;
     this.targets = targets;
     store.subscribe((state, previous) => {
-      if (state.privacy !== previous.privacy) this.requested(state.privacy);
+      if (state.privacy !== previous.privacy && !this.following) this.requested(state.privacy);
     });
     this.refresh();
   }
@@ -48,9 +65,9 @@ export class PrivacyMode {
   }
 
   /**
-   * The user as the worker should see it: with privacy asked for on this page, the joints the
-   * bridge would have removed are set to null here (in place: the decoded frame is ours), so
-   * the synthesis never uses them even though they were received.
+   * The user as the worker should see it: with privacy asked for here but not applied by the
+   * bridge, the joints the bridge would have removed are set to null (in place: the decoded
+   * frame is ours), so the synthesis never uses them although they were received.
    */
   prepareUser(user: RecordedUser | null): RecordedUser | null {
     if (user === null || !this.store.state.privacy || this.bridgePrivacy === true) return user;
@@ -59,10 +76,42 @@ export class PrivacyMode {
     return user;
   }
 
-  /** The bridge said what it applies (hello or config), or the connection is gone (null). */
-  bridgeSaid(privacy: boolean | null): void {
-    if (privacy === this.bridgePrivacy) return;
+  /** A new connection's hello: the room's privacy now. A request made earlier is sent now. */
+  bridgeHello(privacy: boolean): void {
     this.bridgePrivacy = privacy;
+    this.refused = false;
+    this.sent = null;
+    if (this.store.state.privacy && !privacy) this.send(true);
+    else if (!this.store.state.privacy && privacy) this.follow(true);
+    this.refresh();
+  }
+
+  /** The bridge announced the room's privacy (the answer to our config, or someone else's). */
+  bridgeConfig(privacy: boolean): void {
+    const asked = this.sent;
+    this.sent = null;
+    this.bridgePrivacy = privacy;
+    if (asked === false && privacy) {
+      this.targets.report({ kind: 'info', key: MESSAGE_KEY, title: 'Privacy stays on', detail: 'The bridge was started with --privacy, so the body joints are never sent; restart it without --privacy to stream the full body.', timeoutMs: 10_000 });
+    } else if (asked === null && privacy !== this.store.state.privacy) {
+      this.targets.report({ kind: 'info', key: MESSAGE_KEY, title: `Privacy was switched ${privacy ? 'on' : 'off'} for this room`, detail: 'Another page, or the publisher, changed it.', timeoutMs: 6000 });
+    }
+    if (!this.refused) this.follow(privacy);
+    this.refresh();
+  }
+
+  /** The bridge refused this page's config: the switch works on this page only. */
+  bridgeRefused(): void {
+    this.refused = true;
+    this.sent = null;
+    if (this.store.state.privacy && this.bridgePrivacy === false) this.warnStillStreamed();
+    this.refresh();
+  }
+
+  /** The connection is gone: what the bridge applies is unknown until the next hello. */
+  disconnected(): void {
+    this.bridgePrivacy = null;
+    this.sent = null;
     this.refresh();
   }
 
@@ -73,17 +122,33 @@ export class PrivacyMode {
   }
 
   private requested(privacy: boolean): void {
-    const sent = this.targets.sendToBridge(privacy);
-    if (!sent && privacy && this.bridgePrivacy === false) {
-      this.targets.report({
-        kind: 'warning',
-        key: 'privacy',
-        title: 'The bridge still streams the full body',
-        detail: 'This page now ignores the body joints and fills them in from stored motion, but only the bridge can stop sending them. Restart it with privacy on: npm start -- --privacy.',
-        timeoutMs: 12_000,
-      });
-    }
+    if (privacy !== this.bridgePrivacy && !this.send(privacy) && privacy && this.refused && this.bridgePrivacy === false) this.warnStillStreamed();
     this.refresh();
+  }
+
+  private send(privacy: boolean): boolean {
+    if (!this.targets.sendToBridge(privacy)) return false;
+    this.sent = privacy;
+    return true;
+  }
+
+  private follow(privacy: boolean): void {
+    this.following = true;
+    try {
+      this.store.update({ privacy });
+    } finally {
+      this.following = false;
+    }
+  }
+
+  private warnStillStreamed(): void {
+    this.targets.report({
+      kind: 'warning',
+      key: MESSAGE_KEY,
+      title: 'The bridge still streams the full body',
+      detail: 'Only a page on the sensor’s own computer may switch the bridge’s privacy. This page now ignores the body joints and fills them in from stored motion; to keep them on the sensor’s computer, press Privacy there or start the bridge with --privacy.',
+      timeoutMs: 12_000,
+    });
   }
 
   private refresh(): void {

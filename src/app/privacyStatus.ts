@@ -1,11 +1,12 @@
 /**
  * What leaves the sensor's computer, in words, for the privacy indicator. Pure.
  *
- * The bridge decides: with privacy on (its --privacy flag, or its publisher's config) it
- * removes the torso, hips, knees and feet from every frame before sending, so only the head
- * and arms leave the sensor's computer. This page cannot turn that on — the protocol lets only
- * a room's publisher send config — so the page's own switch ("requested") makes the synthesis
- * ignore the body joints it still receives, and the indicator says so plainly.
+ * The bridge decides: with privacy on (its --privacy flag, or a config from the room's
+ * publisher or a page on the sensor's computer) it removes the torso, hips, knees and feet
+ * from every frame before sending, so only the head and arms leave the sensor's computer.
+ * When the page asked for privacy ("requested") but the bridge does not apply it (it refused
+ * this page), the page only ignores the body joints it still receives, and the indicator
+ * says so plainly.
  */
 export type PrivacyLevel = 'private' | 'full' | 'local-only' | 'unknown';
 
@@ -40,12 +41,12 @@ export function describePrivacy(bridgePrivacy: boolean | null, requested: boolea
     return {
       level: 'local-only',
       title: 'Privacy on this page only · full body is streamed',
-      detail: 'This page ignores the body joints and fills them in, but the bridge still sends them. Start the bridge with --privacy (npm start -- --privacy) so they never leave the sensor’s computer.',
+      detail: 'This page ignores the body joints and fills them in, but the bridge still sends them: only a page on the sensor’s own computer may switch its privacy, or start the bridge with --privacy (npm start -- --privacy).',
     };
   }
   return {
     level: 'full',
     title: 'Full body is streamed',
-    detail: 'Every joint the sensor tracks is sent by the bridge. For privacy, start it with --privacy.',
+    detail: 'The bridge sends every joint the sensor tracks. Press Privacy on the sensor’s computer (or start the bridge with --privacy) to send only head and arms.',
   };
 }

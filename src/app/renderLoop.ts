@@ -90,7 +90,7 @@ export class RenderLoop {
     details.boneSource.set(pose.boneSource.subarray(0, BONE_COUNT));
     details.jointReliable.set(pose.jointReliable.subarray(0, SENSOR_JOINT_COUNT));
     details.sensorPositions.set(pose.sensorPositions.subarray(0, SENSOR_JOINT_COUNT * 3));
-    this.stats.notePose(pose.workerMs, pose.sentAt, Date.now());
+    this.stats.notePose(pose.workerMs, pose.sentAt, Date.now(), arrivedAt - pose.receivedAt);
   }
 
   /** A new avatar is on screen: its size sets the overlay's scale. */

@@ -3,7 +3,7 @@ import { parseMessageObject } from '../protocol/decodeClientMessage';
 import { decodeServerMessage } from '../protocol/decodeServerMessage';
 import { encodeMessage } from '../protocol/encodeMessage';
 import type { ServerConfig, ServerError, ServerFrame, ServerHello } from '../protocol/messages';
-import type { ProtocolError } from '../protocol/protocolErrors';
+import type { ProtocolError, ProtocolErrorCode } from '../protocol/protocolErrors';
 import { PROTOCOL_VERSION } from '../protocol/protocolLimits';
 import { type BackoffOptions, backoffDelay, DEFAULT_BACKOFF } from './backoff';
 import { type ConnectionState, NO_FRAMES_AFTER_MS, OPEN_TIMEOUT_MS } from './connectionState';
@@ -45,12 +45,17 @@ export interface ConnectionEvents {
   onConfig?(config: ServerConfig): void;
   /** The bridge sent an error message (what it refused and why). */
   onServerError?(error: ServerError): void;
+  /** The bridge refused this page's config: it may not change the room's privacy. */
+  onConfigRefused?(error: ServerError): void;
   /** A message from the bridge could not be decoded; it is dropped. */
   onDecodeError?(error: ProtocolError): void;
 }
 
 /** Close codes after which retrying cannot help: the same request would be refused again. */
 const PERMANENT_CLOSE_CODES: ReadonlySet<number> = new Set([CLOSE_CODES.BAD_ROOM, CLOSE_CODES.BAD_VERSION]);
+
+/** Errors the bridge sends right before it closes the connection: they are the reason of the close. */
+const CLOSING_ERRORS: ReadonlySet<ProtocolErrorCode> = new Set<ProtocolErrorCode>(['BAD_ROOM', 'BAD_VERSION', 'SERVER_FULL', 'TOKEN_REFUSED', 'ROOM_BUSY', 'TOO_MANY_BAD_MESSAGES']);
 
 /** Server message types of protocol 1; others come from a newer bridge and are skipped (docs/protocol.md, Versioning). */
 const KNOWN_TYPES: ReadonlySet<string> = new Set(['hello', 'frame', 'config', 'error']);
@@ -77,6 +82,10 @@ export class BridgeConnection {
   private helloAt = 0;
   /** Why the current socket is going away, as told by an error message or our own close. */
   private closeReason: string | null = null;
+  /** A config was sent on this connection and not answered yet. */
+  private configPending = false;
+  /** The bridge refused this connection's config (NOT_ALLOWED). */
+  private configRefused = false;
   private retryTimer: unknown = null;
   private openTimer: unknown = null;
   private watchdogTimer: unknown = null;
@@ -127,22 +136,32 @@ export class BridgeConnection {
     this.open();
   }
 
+  /** False once the bridge refused this connection's config (it is not allowed to change privacy). */
+  get maySendConfig(): boolean {
+    return !this.configRefused;
+  }
+
   /**
-   * Sends `{type:'config', privacy}`. The protocol lets only a room's publisher change its
-   * config (a viewer's config is refused with NOT_ALLOWED and counts as a bad message), so this
-   * sends only when the bridge's hello named this connection a publisher.
+   * Sends `{type:'config', privacy}` (docs/protocol.md, Privacy): the room's publisher may, and
+   * so may a page on the sensor's own computer for a room fed by the bridge's own source. The
+   * hello does not say which we are, so the first config tells: the bridge answers with a
+   * `config` to everyone (onConfig), or with NOT_ALLOWED (onConfigRefused), after which this
+   * connection sends no more (each refusal counts as a bad message on the bridge).
    *
-   * @returns true when sent; false when not connected or not allowed.
+   * @returns true when sent; false when not connected or already refused.
    */
   sendPrivacy(privacy: boolean): boolean {
-    if (this.socket === null || this.socket.readyState !== OPEN || this.hello?.role !== 'publisher') return false;
+    if (this.socket === null || this.socket.readyState !== OPEN || this.hello === null || this.configRefused) return false;
     this.socket.send(encodeMessage({ type: 'config', privacy }));
+    this.configPending = true;
     return true;
   }
 
   private open(): void {
     this.hello = null;
     this.lastFrameAt = null;
+    this.configPending = false;
+    this.configRefused = false;
     this.closeReason = null;
     this.setState({ kind: 'connecting', url: this.url, attempt: this.attempt });
     let socket: WebSocketLike;
@@ -158,7 +177,7 @@ export class BridgeConnection {
     socket.onmessage = (event) => this.handleMessage(socket, event.data);
     socket.onerror = () => {
       // The browser says nothing about the cause; the close event that follows carries the code.
-      this.closeReason ??= this.hello === null ? `Could not reach the bridge at ${this.url}. Is it running (npm start)?` : 'The connection to the bridge failed.';
+      this.closeReason ??= this.hello === null ? `Could not reach the bridge at ${this.url}. Is it running (npm start)?` : 'The connection to the bridge was lost.';
     };
     socket.onclose = (event) => this.handleClose(socket, event.code, event.reason);
     this.openTimer = this.env.setTimer(() => {
@@ -212,11 +231,19 @@ export class BridgeConnection {
         this.events.onFrame?.(message, receivedAt);
         break;
       case 'config':
+        this.configPending = false;
         if (this.hello !== null) this.hello = { ...this.hello, privacy: message.privacy };
         this.events.onConfig?.(message);
         break;
       case 'error':
-        this.closeReason = `The bridge refused: ${message.message} (${message.code}).`;
+        // This page sends only hello and config: a NOT_ALLOWED is the answer to its config.
+        if (message.code === 'NOT_ALLOWED' && this.configPending) {
+          this.configPending = false;
+          this.configRefused = true;
+          this.events.onConfigRefused?.(message);
+          break;
+        }
+        if (CLOSING_ERRORS.has(message.code)) this.closeReason = `The bridge refused: ${message.message} (${message.code}).`;
         this.events.onServerError?.(message);
         break;
       default: {
@@ -230,9 +257,11 @@ export class BridgeConnection {
     if (this.socket !== socket) return;
     this.detach(socket);
     this.socket = null;
+    const wasAccepted = this.hello !== null;
     this.hello = null;
     this.clearTimers();
-    const why = this.closeReason ?? describeClose(code, reason, this.url);
+    // 1006 (no close frame) means "unreachable" before the hello, "connection lost" after it.
+    const why = this.closeReason ?? (code === 1006 && wasAccepted ? 'The connection to the bridge was lost.' : describeClose(code, reason, this.url));
     if (PERMANENT_CLOSE_CODES.has(code)) {
       this.setState({ kind: 'failed', url: this.url, reason: why });
       return;

@@ -51,8 +51,8 @@ describe('FrameStats', () => {
     const stats = new FrameStats();
     stats.noteFrame(10, 0.5, false, 0, Number.NaN);
     expect(stats.firstPosedFrameAt).toBeNull();
-    stats.notePose(2.5, 1_000, 1_004);
-    stats.notePose(3.5, 1_033, 1_036);
+    stats.notePose(2.5, 1_000, 1_004, 3);
+    stats.notePose(3.5, 1_033, 1_036, 2);
     stats.noteFrame(26, 2, true, 20, 12);
     stats.noteFrame(42, 4, true, 30, 14);
     const snapshot = stats.snapshot();
@@ -66,11 +66,13 @@ describe('FrameStats', () => {
     expect(snapshot.mainThreadMsTotal).toBe(6);
     expect(snapshot.sensorToPoseP50Ms).toBe(3);
     expect(snapshot.sensorToPoseP99Ms).toBe(4);
+    expect(snapshot.workerRoundTripP50Ms).toBe(2);
+    expect(snapshot.workerRoundTripP99Ms).toBe(3);
   });
 
   it('must not record a sensor-to-pose sample without sentAt', () => {
     const stats = new FrameStats();
-    stats.notePose(1, undefined, 5);
+    stats.notePose(1, undefined, 5, 1);
     expect(stats.sensorToPose.total).toBe(0);
     expect(stats.snapshot().sensorToPoseP99Ms).toBeNaN();
   });

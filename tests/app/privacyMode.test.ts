@@ -3,26 +3,36 @@ import { type AppState, AppStore } from '../../src/client/appState';
 import type { UserMessage } from '../../src/app/messageArea';
 import { PrivacyMode } from '../../src/app/privacyMode';
 import { describePrivacy, type PrivacyStatus } from '../../src/app/privacyStatus';
+import type { RecordedJoint } from '../../src/recording/recordingTypes';
 import type { SynthesisConfig } from '../../src/worker/messages';
 
 const INITIAL: AppState = { ui: true, overlay: false, stats: false, mirror: false, framing: 'full', privacy: false, background: { kind: 'room' } };
 
-function setup(privacy = false, allowed = false) {
+/** A privacy mode whose bridge accepts config while `connected` and `allowed`. */
+function setup(privacy = false) {
   const store = new AppStore({ ...INITIAL, privacy });
+  const link = { connected: false, allowed: true };
   const sent: boolean[] = [];
   const worker: Partial<SynthesisConfig>[] = [];
   const statuses: PrivacyStatus[] = [];
   const reports: UserMessage[] = [];
   const mode = new PrivacyMode(store, {
     sendToBridge: (on) => {
+      if (!link.connected || !link.allowed) return false;
       sent.push(on);
-      return allowed;
+      return true;
     },
     configureWorker: (config) => worker.push(config),
     showStatus: (status) => statuses.push(status),
     report: (message) => reports.push(message),
   });
-  return { store, mode, sent, worker, statuses, reports };
+  const level = (): string | undefined => statuses.at(-1)?.level;
+  return { store, mode, link, sent, worker, statuses, reports, level };
+}
+
+function user() {
+  const joint: NonNullable<RecordedJoint> = [1, 2, 3, 1, 0, 0, 0, 1, 1];
+  return { id: 1, state: 'tracked' as const, joints: Array.from({ length: 15 }, (): RecordedJoint => [...joint]) };
 }
 
 describe('describePrivacy', () => {
@@ -37,58 +47,103 @@ describe('describePrivacy', () => {
 
 describe('PrivacyMode', () => {
   it('must show the status at once and configure the worker with the effective privacy', () => {
-    const { mode, worker, statuses } = setup(true);
-    expect(statuses.at(-1)?.level).toBe('unknown');
+    const { mode, worker, level } = setup(true);
+    expect(level()).toBe('unknown');
     expect(worker).toEqual([{ privacy: true }]);
     expect(mode.effective).toBe(true);
   });
 
-  it('must follow the bridge: privacy there means privacy in the worker too', () => {
-    const { mode, worker, statuses } = setup(false);
-    mode.bridgeSaid(false);
-    expect(statuses.at(-1)?.level).toBe('full');
-    mode.bridgeSaid(true);
-    expect(statuses.at(-1)?.level).toBe('private');
-    expect(worker).toEqual([{ privacy: false }, { privacy: true }]);
-    mode.bridgeSaid(null);
-    expect(worker.at(-1)).toEqual({ privacy: false });
+  it('must send a request made before connecting once the bridge says hello', () => {
+    const { mode, link, sent, level } = setup(true);
+    link.connected = true;
+    mode.bridgeHello(false);
+    expect(sent).toEqual([true]);
+    mode.bridgeConfig(true);
+    expect(level()).toBe('private');
   });
 
-  it('must ask the bridge, and when a viewer may not, say that the full body is still streamed', () => {
-    const { store, mode, sent, worker, statuses, reports } = setup(false, false);
-    mode.bridgeSaid(false);
+  it('must switch the bridge where it allows: on, then off, following its answers', () => {
+    const { store, mode, link, sent, worker, level, reports } = setup(false);
+    link.connected = true;
+    mode.bridgeHello(false);
+    expect(level()).toBe('full');
     store.toggle('privacy');
     expect(sent).toEqual([true]);
-    expect(worker.at(-1)).toEqual({ privacy: true });
-    expect(statuses.at(-1)?.level).toBe('local-only');
-    expect(reports).toHaveLength(1);
-    expect(reports[0]).toMatchObject({ kind: 'warning', title: 'The bridge still streams the full body' });
+    mode.bridgeConfig(true);
+    expect(level()).toBe('private');
     store.toggle('privacy');
     expect(sent).toEqual([true, false]);
+    mode.bridgeConfig(false);
+    expect(level()).toBe('full');
+    expect(store.state.privacy).toBe(false);
+    expect(worker).toEqual([{ privacy: false }, { privacy: true }, { privacy: false }]);
+    expect(reports).toEqual([]);
+  });
+
+  it('must follow the room when another page switches it, and never send that back', () => {
+    const { store, mode, link, sent, reports } = setup(false);
+    link.connected = true;
+    mode.bridgeHello(true);
+    expect(store.state.privacy).toBe(true);
+    mode.bridgeConfig(false);
+    expect(store.state.privacy).toBe(false);
+    expect(sent).toEqual([]);
+    expect(reports.map((r) => r.title)).toEqual(['Privacy was switched off for this room']);
+  });
+
+  it('must say that privacy stays on when the bridge forces it', () => {
+    const { store, mode, link, sent, reports, level } = setup(false);
+    link.connected = true;
+    mode.bridgeHello(true);
+    store.toggle('privacy');
+    expect(sent).toEqual([false]);
+    mode.bridgeConfig(true);
+    expect(store.state.privacy).toBe(true);
+    expect(level()).toBe('private');
+    expect(reports[0]).toMatchObject({ title: 'Privacy stays on', detail: expect.stringMatching(/--privacy/) });
+  });
+
+  it('must work on this page only after a refusal, and say that the full body is still streamed', () => {
+    const { store, mode, link, sent, worker, level, reports } = setup(false);
+    link.connected = true;
+    mode.bridgeHello(false);
+    store.toggle('privacy');
+    expect(sent).toEqual([true]);
+    link.allowed = false;
+    mode.bridgeRefused();
+    expect(level()).toBe('local-only');
+    expect(worker.at(-1)).toEqual({ privacy: true });
     expect(reports).toHaveLength(1);
-  });
-
-  it('must not warn when the bridge accepted the request', () => {
-    const { store, mode, reports } = setup(false, true);
-    mode.bridgeSaid(false);
-    store.toggle('privacy');
-    expect(reports).toHaveLength(0);
-  });
-
-  it('must drop the hidden joints before the worker when privacy is on here but not on the bridge', () => {
-    const { store, mode } = setup(false);
-    mode.bridgeSaid(false);
-    const joint: [number, number, number, number, number, number, number, number, number] = [1, 2, 3, 1, 0, 0, 0, 1, 1];
-    const user = () => ({ id: 1, state: 'tracked' as const, joints: Array.from({ length: 15 }, () => [...joint] as typeof joint) });
-    expect(mode.prepareUser(user())?.joints.every((j) => j !== null)).toBe(true);
-    store.toggle('privacy');
+    expect(reports[0]).toMatchObject({ kind: 'warning', title: 'The bridge still streams the full body', detail: expect.stringMatching(/sensor’s own computer/) });
     const prepared = mode.prepareUser(user())!;
-    expect(prepared.joints.map((j) => j !== null)).toEqual([true, true, true, true, true, true, true, true, false, false, false, false, false, false, false]);
+    expect(prepared.joints.map((joint) => joint !== null)).toEqual([true, true, true, true, true, true, true, true, false, false, false, false, false, false, false]);
+    store.toggle('privacy');
+    expect(mode.prepareUser(user())!.joints.every((joint) => joint !== null)).toBe(true);
+    store.toggle('privacy');
+    expect(reports).toHaveLength(2);
+    // A new connection may try again.
+    link.allowed = true;
+    mode.bridgeHello(false);
+    expect(sent).toEqual([true, true]);
+  });
+
+  it('must leave frames alone while the bridge applies privacy itself, or nobody asked', () => {
+    const { store, mode, link } = setup(false);
+    expect(mode.prepareUser(user())!.joints.every((joint) => joint !== null)).toBe(true);
+    link.connected = true;
+    mode.bridgeHello(true);
+    expect(store.state.privacy).toBe(true);
+    expect(mode.prepareUser(user())!.joints.every((joint) => joint !== null)).toBe(true);
     expect(mode.prepareUser(null)).toBeNull();
   });
 
-  it('must send the privacy again to a worker that became ready', () => {
-    const { mode, worker } = setup(true);
+  it('must forget the bridge on disconnect and re-send privacy to a worker that became ready', () => {
+    const { mode, link, worker, level } = setup(true);
+    link.connected = true;
+    mode.bridgeHello(true);
+    mode.disconnected();
+    expect(mode.bridge).toBeNull();
+    expect(level()).toBe('unknown');
     mode.workerReady();
     expect(worker).toEqual([{ privacy: true }, { privacy: true }]);
   });

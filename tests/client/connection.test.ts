@@ -23,6 +23,7 @@ function setup() {
     onHello: () => events.push('hello'),
     onConfig: (config) => events.push(`config:${config.privacy}`),
     onServerError: (error) => events.push(`error:${error.code}`),
+    onConfigRefused: (error) => events.push(`refused:${error.code}`),
     onDecodeError: (error) => events.push(`decode:${error.code}`),
   });
   const kinds = (): string[] => states.map((state) => state.kind);
@@ -232,17 +233,40 @@ describe('BridgeConnection', () => {
     expect(connection.serverHello?.privacy).toBe(true);
   });
 
-  it('must send privacy config only as a publisher', () => {
-    const { env, connection } = setup();
+  it('must send privacy config once connected, and stop after the bridge refused it', () => {
+    const { env, connection, events } = setup();
     connection.start();
     expect(connection.sendPrivacy(true)).toBe(false);
     env.socket.open();
-    env.socket.message(HELLO);
     expect(connection.sendPrivacy(true)).toBe(false);
-    expect(env.socket.sent).toHaveLength(1);
-    env.socket.message({ ...HELLO, role: 'publisher' });
+    env.socket.message(HELLO);
     expect(connection.sendPrivacy(true)).toBe(true);
     expect(JSON.parse(env.socket.sent[1])).toEqual({ type: 'config', privacy: true });
+    env.socket.message({ type: 'error', code: 'NOT_ALLOWED', message: "only the room's publisher, or a page on the sensor's own computer, may change its config" });
+    expect(events).toEqual(['hello', 'refused:NOT_ALLOWED']);
+    expect(connection.maySendConfig).toBe(false);
+    expect(connection.sendPrivacy(false)).toBe(false);
+    expect(env.socket.sent).toHaveLength(2);
+    // A refusal is not a reason for a later close, and a new connection may try again.
+    env.socket.remoteClose(1006);
+    expect(connection.state).toMatchObject({ kind: 'disconnected', reason: 'The connection to the bridge was lost.' });
+    env.advance(500);
+    env.socket.open();
+    env.socket.message(HELLO);
+    expect(connection.maySendConfig).toBe(true);
+  });
+
+  it('must take the config announcement as the answer to its config', () => {
+    const { env, connection, events } = setup();
+    connection.start();
+    env.socket.open();
+    env.socket.message(HELLO);
+    expect(connection.sendPrivacy(true)).toBe(true);
+    env.socket.message({ type: 'config', room: 'default', privacy: true });
+    // A later NOT_ALLOWED (not ours) is an ordinary server error.
+    env.socket.message({ type: 'error', code: 'NOT_ALLOWED', message: 'x' });
+    expect(events).toEqual(['hello', 'config:true', 'error:NOT_ALLOWED']);
+    expect(connection.maySendConfig).toBe(true);
   });
 
   it('must stop for good: socket closed, no timers, no visibility listener', () => {

@@ -1,4 +1,5 @@
 import { join } from 'node:path';
+import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { OVERLAY_COLORS, type OverlaySource } from '../../src/app/overlayColors';
 import type { HotenDebugHook } from '../../src/app/debugHook';
@@ -118,37 +119,40 @@ describe('synthesis in the page (browser)', () => {
     await app.page.close();
   }, E2E_TEST_TIMEOUT_MS);
 
-  it('must say that privacy on the page alone still streams the full body', async () => {
-    const app = await openApp(session.browser.context, session.baseUrl, '/');
+  it('must switch the room to privacy from a page on the sensor computer, and back', async () => {
+    const page = await session.browser.context.newPage();
+    const wire = recordWireFrames(page);
+    const app = await openApp(session.browser.context, session.baseUrl, '/', page);
     await app.waitForPose();
-    await waitForText(app.page, '#privacy-text', /^Full body is streamed$/);
-    await app.page.keyboard.press('p');
-    await waitForText(app.page, '#privacy-text', /^Privacy on this page only · full body is streamed$/);
-    await waitForText(app.page, '.message[data-kind="warning"]', /still streams the full body.*--privacy/);
-    expect((await app.state()).view.privacy).toBe(true);
-    expect(await app.page.getAttribute('#button-privacy', 'aria-pressed')).toBe('true');
-    await app.page.close();
+    await waitForText(page, '#privacy-text', /^Full body is streamed$/);
+    await page.keyboard.press('p');
+    await waitForText(page, '#privacy-text', /^Privacy: only head and arms leave the sensor’s computer$/);
+    expect(await page.getAttribute('#button-privacy', 'aria-pressed')).toBe('true');
+    const switchedAt = wire.length;
+    await waitForValue(async () => wire.length, (count) => count >= switchedAt + 10, 10_000, '10 frames after the switch');
+    // Frames sent after the bridge's config carry no hidden joint.
+    for (const joints of wire.slice(switchedAt + 2)) expect(joints.slice(8)).toEqual([null, null, null, null, null, null, null]);
+    expect((await app.state()).bridgePrivacy).toBe(true);
+    await page.keyboard.press('p');
+    await waitForText(page, '#privacy-text', /^Full body is streamed$/);
+    const backAt = wire.length;
+    await waitForValue(async () => wire.length, (count) => count >= backAt + 5, 10_000, '5 frames after switching back');
+    expect(wire.at(-1)!.slice(8).some((joint) => joint !== null)).toBe(true);
+    expect(app.problems.consoleErrors).toEqual([]);
+    await page.close();
   }, E2E_TEST_TIMEOUT_MS);
 
   it('must receive no hidden joints in privacy mode and still draw legs', async () => {
     privacyBridge = await startPageBridge(await buildAppOnce(), 'tests/fixtures/privacy-standing.skel.jsonl', { privacy: true });
     const page = await session.browser.context.newPage();
-    const frames: { joints: unknown[] }[][] = [];
-    page.on('websocket', (socket) => {
-      socket.on('framereceived', ({ payload }) => {
-        const message = JSON.parse(typeof payload === 'string' ? payload : payload.toString('utf8')) as { type: string; frame?: { users: { joints: unknown[] }[] } };
-        if (message.type === 'frame' && message.frame !== undefined) frames.push(message.frame.users);
-      });
-    });
+    const wire = recordWireFrames(page);
     const app = await openApp(session.browser.context, privacyBridge.handle.url, '/?privacy=1', page);
     const pose = await app.waitForPose();
-    await waitForValue(async () => frames.length, (count) => count >= 20, 10_000, '20 frames on the socket');
-    for (const users of frames) {
-      for (const user of users) {
-        user.joints.forEach((joint, index) => {
-          if (PRIVACY_KEEP[index] === 0) expect(joint, `joint ${index} must be null on the wire`).toBeNull();
-        });
-      }
+    await waitForValue(async () => wire.length, (count) => count >= 20, 10_000, '20 frames on the socket');
+    for (const joints of wire) {
+      joints.forEach((joint, index) => {
+        if (PRIVACY_KEEP[index] === 0) expect(joint, `joint ${index} must be null on the wire`).toBeNull();
+      });
     }
     expect(pose.sensorPresent.slice(8)).toEqual([false, false, false, false, false, false, false]);
     expect(pose.sensorPresent.slice(0, 8)).toContain(true);
@@ -183,8 +187,24 @@ describe('synthesis in the page (browser)', () => {
       10_000,
       'leg pixels (thighs and shins below the hips) that differ from the background',
     );
+    // The bridge runs with --privacy: the page cannot turn it off, and says so.
+    await page.keyboard.press('p');
+    await waitForText(page, '.message[data-kind="info"]', /Privacy stays on/);
+    await waitForText(page, '#privacy-text', /^Privacy: only head and arms/);
     expect(app.problems.pageErrors).toEqual([]);
     expect(app.problems.consoleErrors).toEqual([]);
     await page.close();
   }, E2E_TEST_TIMEOUT_MS);
 });
+
+/** Collects the joints of every user of every frame message the page receives on its WebSockets. */
+function recordWireFrames(page: Page): unknown[][] {
+  const joints: unknown[][] = [];
+  page.on('websocket', (socket) => {
+    socket.on('framereceived', ({ payload }) => {
+      const message = JSON.parse(typeof payload === 'string' ? payload : payload.toString('utf8')) as { type: string; frame?: { users: { joints: unknown[] }[] } };
+      if (message.type === 'frame' && message.frame !== undefined) for (const user of message.frame.users) joints.push(user.joints);
+    });
+  });
+  return joints;
+}
