@@ -1,6 +1,9 @@
 import type { AppState, AppStore } from '../client/appState';
 import { requireElement } from './dom';
 
+/** How long the "press H" hint stays after Hide, ms. */
+const HINT_MS = 2500;
+
 /**
  * The control bar at the bottom: overlay, stats, framing presets, mirror, privacy, avatar
  * file, hide. Buttons change the store; the store's state sets aria-pressed, so keys and
@@ -14,7 +17,10 @@ export class ControlBar {
   private readonly mirror = requireElement('button-mirror', HTMLButtonElement);
   private readonly privacy = requireElement('button-privacy', HTMLButtonElement);
   private readonly hide = requireElement('button-hide', HTMLButtonElement);
+  private readonly avatar = requireElement('button-avatar', HTMLButtonElement);
   private readonly file = requireElement('avatar-file', HTMLInputElement);
+  private readonly hint = requireElement('hint', HTMLDivElement);
+  private hintTimer: number | null = null;
 
   /** @param onAvatarFile called with a file picked with "Avatar…". */
   constructor(store: AppStore, onAvatarFile: (file: File) => void) {
@@ -24,7 +30,11 @@ export class ControlBar {
     this.framingUpper.addEventListener('click', () => store.update({ framing: 'upper' }));
     this.mirror.addEventListener('click', () => store.toggle('mirror'));
     this.privacy.addEventListener('click', () => store.toggle('privacy'));
-    this.hide.addEventListener('click', () => store.update({ ui: false }));
+    this.hide.addEventListener('click', () => {
+      store.update({ ui: false });
+      this.showHint();
+    });
+    this.avatar.addEventListener('click', () => this.file.click());
     this.file.addEventListener('change', () => {
       const picked = this.file.files?.[0];
       // Cleared so that picking the same file again fires 'change' again.
@@ -35,7 +45,18 @@ export class ControlBar {
     store.subscribe((state) => this.show(state));
   }
 
+  /** After "Hide" a mouse user may not know the way back: say it briefly (outside the hidden controls). */
+  private showHint(): void {
+    this.hint.hidden = false;
+    if (this.hintTimer !== null) window.clearTimeout(this.hintTimer);
+    this.hintTimer = window.setTimeout(() => {
+      this.hint.hidden = true;
+      this.hintTimer = null;
+    }, HINT_MS);
+  }
+
   private show(state: AppState): void {
+    if (state.ui) this.hint.hidden = true;
     pressed(this.overlay, state.overlay);
     pressed(this.stats, state.stats);
     pressed(this.framingFull, state.framing === 'full');
