@@ -35,6 +35,8 @@ export class FootLock {
   private readonly locked = new Uint8Array(2);
   private readonly weight = new Float32Array(2);
   private readonly lockPosition = new Float32Array(6);
+  /** Where each ankle was drawn last (after IK), metres. */
+  private readonly drawn = new Float32Array(6);
   private readonly world = new Float32Array(BONE_COUNT * 4);
 
   reset(): void {
@@ -64,18 +66,25 @@ export class FootLock {
       ankle.fromArray(positions as unknown as number[], leg.foot * 3);
       const planted = (contacts & leg.bit) !== 0;
       if (planted && !this.locked[i]) {
+        // Plant the foot where it is drawn: while a released lock still blends out that is
+        // between the old lock point and the segment's foot, not the segment's foot itself.
         this.locked[i] = 1;
-        ankle.toArray(this.lockPosition as unknown as number[], i * 3);
+        if (this.weight[i] > 0) for (let c = 0; c < 3; c++) this.lockPosition[i * 3 + c] = this.drawn[i * 3 + c];
+        else ankle.toArray(this.lockPosition as unknown as number[], i * 3);
       }
       goal.fromArray(this.lockPosition as unknown as number[], i * 3);
       if (this.locked[i] && (!planted || ankle.distanceTo(goal) > UNLOCK_RADIUS)) this.locked[i] = 0;
       const step = dt / LOCK_BLEND;
       this.weight[i] = this.locked[i] ? Math.min(1, this.weight[i] + step) : Math.max(0, this.weight[i] - step);
-      if (this.weight[i] <= 0) continue;
+      if (this.weight[i] <= 0) {
+        ankle.toArray(this.drawn as unknown as number[], i * 3);
+        continue;
+      }
       goal.lerp(ankle, 1 - this.weight[i]);
       hip.fromArray(positions as unknown as number[], leg.upper * 3);
       knee.fromArray(positions as unknown as number[], leg.lower * 3);
       solveTwoBoneIk(hip, knee, ankle, goal, upperCorrection, lowerCorrection);
+      goal.toArray(this.drawn as unknown as number[], i * 3);
       // New world rotations → locals; the foot keeps its world orientation.
       parentWorld.fromArray(this.world as unknown as number[], BONE_PARENT[leg.upper] * 4);
       upperWorld.fromArray(this.world as unknown as number[], leg.upper * 4).premultiply(upperCorrection);
