@@ -33,7 +33,11 @@ function foregroundColumns(report: SceneReport, tolerance = 6): number[] {
   return columns;
 }
 
-describe.skipIf(!existsSync(CHROMIUM))('createScene (chromium)', () => {
+describe('createScene (chromium)', () => {
+  it('must find Debian chromium (apt-get install chromium; .ci/run installs it)', () => {
+    expect(existsSync(CHROMIUM), `${CHROMIUM} is missing: run apt-get install chromium`).toBe(true);
+  });
+
   let server: ViteDevServer;
   let browser: Browser;
   let page: Page;

@@ -143,7 +143,8 @@ describe('tests/fixtures (simulated recordings)', () => {
   const swap = FIXTURE_SPECS.find((fixture) => fixture.file.endsWith('/eval-swap.skel.jsonl'))!;
   const swapCommand = parseSimulateArgs(swap.args);
   const swapBvh = swapCommand.kind === 'run' ? resolve(root, swapCommand.command.bvh) : '';
-  it.skipIf(!existsSync(swapBvh))('must come out byte for byte the same when rebuilt (eval-swap)', () => {
+  it('must come out byte for byte the same when rebuilt (eval-swap)', () => {
+    expect(existsSync(swapBvh), `${swapBvh} is missing: the motion capture is read from ../shared/mocap/cmu beside the repository`).toBe(true);
     if (swapCommand.kind !== 'run') throw new Error('expected a run command');
     const { text } = simulateFromBvh(swapCommand.command, readFileSync(swapBvh, 'utf8'));
     expect(text).toBe(recording('eval-swap').text);

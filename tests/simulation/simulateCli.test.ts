@@ -59,7 +59,8 @@ describe('tools/simulate.ts', () => {
     expect(badSeed.lines[0]).toContain('--seed abc');
   });
 
-  it.skipIf(!hasWalkClip)('must write exactly the text simulateFromBvh makes for the command', () => {
+  it('must write exactly the text simulateFromBvh makes for the command', () => {
+    expect(hasWalkClip, 'the walk clip of ../shared/mocap/cmu is missing beside the repository').toBe(true);
     expect(walk.status).toBe(0);
     const parsed = parseSimulateArgs(walkArgs);
     if (parsed.kind !== 'run') throw new Error('expected a run command');
