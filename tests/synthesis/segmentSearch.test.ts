@@ -2,6 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 import { SegmentSearch } from '../../src/synthesis/segmentSearch';
 import { smallDatabase } from './synthesisTestKit';
+import { smallContent } from '../database/smallDatabase';
+import { tileSegmentDatabase } from '../../src/database/tileSegmentDatabase';
+import { writeSegmentDatabase } from '../../src/database/writeSegmentDatabase';
+import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
 
 function rotationDistance(query: Float32Array, means: Float32Array, segment: number, mask: Uint8Array, weights: Float32Array): number {
   let sum = 0;
@@ -55,6 +59,21 @@ describe('SegmentSearch', () => {
         expect(distances[i]).toBeCloseTo(brute[i].d, 9);
         expect(rotationDistance(query, search.means, segments[i], mask, weights)).toBeCloseTo(brute[i].d, 9);
       }
+    }
+  });
+
+  it('must find the same distances as brute force through both box levels on a larger database', () => {
+    const large = new SegmentSearch(readSegmentDatabase(writeSegmentDatabase(tileSegmentDatabase(smallContent(), 30 * 220))));
+    expect(large.segments).toBeGreaterThan(4 * 64);
+    for (let trial = 0; trial < 20; trial++) {
+      const query = randomQuery(large, 500 + trial);
+      const mask = Uint8Array.from({ length: BONE_COUNT }, (_, b) => ((b + trial) % 2 === 0 ? 1 : 0));
+      const weights = new Float32Array(BONE_COUNT).fill(1);
+      const segments = new Int32Array(5);
+      const distances = new Float64Array(5);
+      large.nearest(query, mask, weights, 5, segments, distances);
+      const brute = Array.from({ length: large.segments }, (_, s) => rotationDistance(query, large.means, s, mask, weights)).sort((a, b) => a - b);
+      for (let i = 0; i < 5; i++) expect(distances[i]).toBeCloseTo(brute[i], 9);
     }
   });
 
