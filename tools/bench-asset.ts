@@ -9,14 +9,14 @@
  *   {"frames", "bytes_per_frame", "parse_ms_per_100k_frames", "synthetic_1m": {"bytes_per_frame", "parse_ms"}}
  * Targets (docs/segments-format.md): parse < 20 ms per 100k frames; ≤ 150 bytes per stored frame.
  */
+import { segmentBoxes } from '../src/database/buildSegmentDatabase';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { performance } from 'node:perf_hooks';
 import { readSegmentDatabase } from '../src/database/readSegmentDatabase';
 import { writeSegmentDatabase } from '../src/database/writeSegmentDatabase';
-import { decodeRotation, ROTATION_BYTES } from '../src/database/rotationCodec';
-import { SEGMENTS_PER_BOX } from '../src/database/segmentsFormat';
+import { ROTATION_BYTES } from '../src/database/rotationCodec';
 import type { SegmentDatabase, SegmentDatabaseContent } from '../src/database/SegmentDatabase';
 import { BONE_COUNT } from '../src/skeleton/canonicalSkeleton';
 import { DEFAULT_DATABASE } from './repoPaths';
@@ -98,36 +98,11 @@ function tileDatabase(source: SegmentDatabase, targetFrames: number): SegmentDat
     clipRanges: Int32Array.from(clipRanges),
     segmentRanges: Int32Array.from(segmentRanges),
     segmentMeans,
-    segmentBoxes: boxesOfMeans(segmentMeans, meanRows.length),
+    // Tiling shifts which segments share a box, so the boxes are rebuilt as the builder makes them.
+    segmentBoxes: segmentBoxes(segmentMeans, meanRows.length),
     limits: source.limits.slice(),
     coverage: source.coverage.slice(),
   };
-}
-
-/**
- * Min/max boxes of the decoded means (w ≥ 0) over SEGMENTS_PER_BOX consecutive segments, as the
- * builder makes them: tiling shifts which segments share a box, so the shipped boxes cannot be
- * copied.
- */
-function boxesOfMeans(segmentMeans: Uint8Array, segments: number): Float32Array {
-  const boxes = new Float32Array(Math.ceil(segments / SEGMENTS_PER_BOX) * BONE_COUNT * 8);
-  const q = new Float32Array(4);
-  for (let box = 0; box * SEGMENTS_PER_BOX < segments; box++) {
-    for (let bone = 0; bone < BONE_COUNT; bone++) {
-      const o = (box * BONE_COUNT + bone) * 8;
-      boxes.fill(Infinity, o, o + 4);
-      boxes.fill(-Infinity, o + 4, o + 8);
-      for (let s = box * SEGMENTS_PER_BOX; s < Math.min(segments, (box + 1) * SEGMENTS_PER_BOX); s++) {
-        decodeRotation(segmentMeans, (s * BONE_COUNT + bone) * ROTATION_BYTES, q, 0);
-        const sign = q[3] < 0 ? -1 : 1;
-        for (let c = 0; c < 4; c++) {
-          boxes[o + c] = Math.min(boxes[o + c], sign * q[c]);
-          boxes[o + 4 + c] = Math.max(boxes[o + 4 + c], sign * q[c]);
-        }
-      }
-    }
-  }
-  return boxes;
 }
 
 /** A copy of `bytes` in an ArrayBuffer of its own, as a worker receives it from fetch(). */

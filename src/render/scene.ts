@@ -6,12 +6,10 @@ import {
   type Object3D,
   PCFShadowMap,
   PerspectiveCamera,
-  PMREMGenerator,
   Scene,
   SRGBColorSpace,
   WebGLRenderer,
 } from 'three';
-import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 import { type Backdrop, type BackgroundSpec, createBackdrop, DEFAULT_BACKGROUND } from './backgrounds';
 import { type Framing, frameCamera, HEIGHT_PER_HIPS_HEIGHT } from './cameraFraming';
 
@@ -77,17 +75,16 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
   renderer.setPixelRatio(options.pixelRatio ?? Math.min(globalThis.devicePixelRatio ?? 1, 2));
 
   const scene = new Scene();
-  // A blurred studio environment gives the wood soft highlights from every side.
-  const pmrem = new PMREMGenerator(renderer);
-  const roomEnvironment = new RoomEnvironment();
-  const environment = pmrem.fromScene(roomEnvironment, 0.04).texture;
-  roomEnvironment.dispose();
-  pmrem.dispose();
-  scene.environment = environment;
-  scene.environmentIntensity = 0.35;
+  // No environment map: prefiltering one (PMREM) compiles shaders for seconds on software
+  // WebGL (measured 4–11 s in headless Chromium with SwiftShader), which delays the first posed
+  // frame far past 1.5 s. A brighter hemisphere and a soft front fill give the highlights instead.
   const camera = new PerspectiveCamera(FIELD_OF_VIEW, 4 / 3, 0.05, 50);
 
-  scene.add(new HemisphereLight('#f6f4f0', '#8a837c', 0.9));
+  scene.add(new HemisphereLight('#f6f4f0', '#8a837c', 1.25));
+  const fill = new DirectionalLight('#fff6ea', 0.55);
+  fill.position.set(1.2, 1.6, 3.0);
+  fill.target.position.set(0, 1.0, 0);
+  scene.add(fill, fill.target);
   const key = new DirectionalLight('#fffaf2', 2.6);
   key.position.set(-1.0, 4.5, 1.8);
   key.target.position.set(0, 0.9, 0);
@@ -169,9 +166,9 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
       current = null;
       backdrop?.dispose();
       backdrop = null;
-      environment.dispose();
       key.dispose();
       rim.dispose();
+      fill.dispose();
       renderer.dispose();
     },
   };

@@ -2,7 +2,7 @@ import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { REPO_ROOT } from './appBuild';
+import { SCREENSHOT_FOLDER } from './screenshotFolder';
 import { type AppPage, openApp } from './appPage';
 import { waitForText, waitForValue, waitForVisibility } from './browser';
 import { colourDistance, E2E_TEST_TIMEOUT_MS, type E2eSession, startSession } from './e2eSession';
@@ -12,7 +12,7 @@ import { colourDistance, E2E_TEST_TIMEOUT_MS, type E2eSession, startSession } fr
  * captured into docs/screenshots/ (docs/video-calls.md shows them); the files are rewritten
  * on every run, from the current build.
  */
-const SCREENSHOTS = join(REPO_ROOT, 'docs/screenshots');
+const SCREENSHOTS = SCREENSHOT_FOLDER;
 
 /** A glTF that parses but has no humanoid skeleton: one mesh-less node. */
 const NOT_HUMANOID_GLTF = JSON.stringify({ asset: { version: '2.0' }, scene: 0, scenes: [{ nodes: [0] }], nodes: [{ name: 'Box' }] });

@@ -1,3 +1,4 @@
+import { mkdir } from 'node:fs/promises';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -7,6 +8,7 @@ import { BONE_INDEX, type CanonicalBoneName } from '../../src/skeleton/canonical
 import { PRIVACY_KEEP } from '../../src/skeleton/sensorJoints';
 import { SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/worker/messages';
 import { buildAppOnce, REPO_ROOT } from './appBuild';
+import { SCREENSHOT_FOLDER } from './screenshotFolder';
 import { type AppPage, openApp } from './appPage';
 import { waitForText, waitForValue } from './browser';
 import { colourDistance, E2E_TEST_TIMEOUT_MS, type E2eSession, startSession } from './e2eSession';
@@ -103,7 +105,8 @@ describe('synthesis in the page (browser)', () => {
               // A pointer movement brings back the control bar, which fades while the pointer rests.
               await app.page.mouse.move(700, 300);
               await app.page.waitForTimeout(500);
-              await app.page.screenshot({ path: join(REPO_ROOT, 'docs/screenshots/overlay.png') });
+              await mkdir(SCREENSHOT_FOLDER, { recursive: true });
+              await app.page.screenshot({ path: join(SCREENSHOT_FOLDER, 'overlay.png') });
             }
           }
         }
