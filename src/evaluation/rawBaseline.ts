@@ -1,33 +1,14 @@
-import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
-import type { SensorFrame } from '../synthesis/sensorFrame';
-import type { BaselineMethod } from './BaselineMethod';
-import { NeutralPose } from './neutralPose';
+import { LastSeenBaseline } from './lastSeenBaseline';
 
 /**
  * `raw`: every present joint as it is, whatever its confidence (a joint at pc = 0 keeps the
  * meaningless position the tracker sent); a missing (null) joint keeps its last seen value, or
  * the neutral standing pose before it was ever seen.
  */
-export class RawBaseline implements BaselineMethod {
+export class RawBaseline extends LastSeenBaseline {
   readonly name = 'raw' as const;
-  readonly predicted = new Float32Array(SENSOR_JOINT_COUNT * 3);
-  private readonly seen = new Uint8Array(SENSOR_JOINT_COUNT);
-  private readonly neutral = new NeutralPose();
 
-  reset(): void {
-    this.seen.fill(0);
-    this.neutral.reset();
-  }
-
-  processFrame(frame: SensorFrame): void {
-    this.neutral.observe(frame);
-    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-      if (frame.confidences[j] >= 0) {
-        for (let c = 0; c < 3; c++) this.predicted[j * 3 + c] = frame.positions[j * 3 + c];
-        this.seen[j] = 1;
-      } else if (this.seen[j] === 0) {
-        this.neutral.joint(j, this.predicted, j * 3);
-      }
-    }
+  protected acceptsConfidence(confidence: number): boolean {
+    return confidence >= 0;
   }
 }
