@@ -1,4 +1,5 @@
 import type { RecordedFrame, RecordingHeader } from '../../src/recording/recordingTypes';
+import { CodedError } from '../../src/errors/CodedError';
 
 /**
  * A skeleton source: the live sensor, a replayed recording, or frames piped on stdin.
@@ -31,11 +32,8 @@ export type SourceErrorCode =
   | 'NITE_INIT_FAILED'
   | 'NITE_LAYOUT_UNKNOWN';
 
-export class SourceError extends Error {
-  readonly code: SourceErrorCode;
+export class SourceError extends CodedError<SourceErrorCode> {
   constructor(code: SourceErrorCode, message: string) {
-    super(message);
-    this.name = 'SourceError';
-    this.code = code;
+    super('SourceError', code, message);
   }
 }

@@ -1,3 +1,5 @@
+import { CodedError } from '../errors/CodedError';
+
 /**
  * Stable codes of evaluation failures (besides RecordingError for a recording that does not
  * follow the format, and SegmentDatabaseError for a bad database). Callers branch on `code`.
@@ -10,11 +12,8 @@
 export type EvaluationErrorCode = 'NO_TRUTH' | 'NO_SCORED_FRAMES' | 'BAD_ARGUMENT' | 'BAD_DATABASE';
 
 /** An evaluation that cannot go on; the message names the file and, where known, the line. */
-export class EvaluationError extends Error {
-  readonly code: EvaluationErrorCode;
+export class EvaluationError extends CodedError<EvaluationErrorCode> {
   constructor(code: EvaluationErrorCode, message: string) {
-    super(message);
-    this.name = 'EvaluationError';
-    this.code = code;
+    super('EvaluationError', code, message);
   }
 }

@@ -1,3 +1,5 @@
+import { CodedError } from '../errors/CodedError';
+
 /**
  * Stable codes of skeleton-recording v1 errors. Callers branch on `code`, never on the message.
  *
@@ -22,8 +24,7 @@ export interface RecordingLocation {
  * A recording that does not follow the spec. The message names file, line and field, e.g.
  * `take.skel.jsonl:812: users[0].joints[4]: expected 9 numbers or null`.
  */
-export class RecordingError extends Error {
-  readonly code: RecordingErrorCode;
+export class RecordingError extends CodedError<RecordingErrorCode> {
   /** File name as given to the reader, or undefined for a bare string. */
   readonly file: string | undefined;
   /** 1-based line number, or undefined when not known. */
@@ -34,9 +35,7 @@ export class RecordingError extends Error {
   readonly reason: string;
 
   constructor(code: RecordingErrorCode, location: RecordingLocation, field: string, reason: string) {
-    super(formatRecordingErrorMessage(location, field, reason));
-    this.name = 'RecordingError';
-    this.code = code;
+    super('RecordingError', code, formatRecordingErrorMessage(location, field, reason));
     this.file = location.file;
     this.line = location.line;
     this.field = field;

@@ -1,3 +1,5 @@
+import { CodedError } from '../errors/CodedError';
+
 /**
  * Why an avatar could not be used. Codes are stable: the UI and tests branch on them, the
  * message (what went wrong and what to do) is for people.
@@ -10,12 +12,8 @@
 export type AvatarErrorCode = 'LOAD_FAILED' | 'NOT_HUMANOID' | 'UNSUPPORTED_FORMAT' | 'TOO_LARGE';
 
 /** An avatar loading or binding failure with a stable `code`. */
-export class AvatarError extends Error {
-  override readonly name = 'AvatarError';
-  readonly code: AvatarErrorCode;
-
+export class AvatarError extends CodedError<AvatarErrorCode> {
   constructor(code: AvatarErrorCode, message: string, options?: { cause?: unknown }) {
-    super(message, options);
-    this.code = code;
+    super('AvatarError', code, message, options);
   }
 }

@@ -1,3 +1,5 @@
+import { CodedError } from '../errors/CodedError';
+
 /**
  * Stable codes of simulator errors. Callers (the CLI, tests) branch on `code`, never on the message.
  *
@@ -11,11 +13,8 @@
 export type SimulationErrorCode = 'BAD_SEED' | 'UNKNOWN_SCENARIO' | 'BAD_OPTION' | 'BAD_WINDOW' | 'INPUT_NOT_FOUND' | 'OUTPUT_FAILED';
 
 /** A simulator input that cannot be used; `message` says what is wrong and what to do. */
-export class SimulationError extends Error {
-  readonly code: SimulationErrorCode;
+export class SimulationError extends CodedError<SimulationErrorCode> {
   constructor(code: SimulationErrorCode, message: string) {
-    super(message);
-    this.name = 'SimulationError';
-    this.code = code;
+    super('SimulationError', code, message);
   }
 }
