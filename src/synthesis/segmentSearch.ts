@@ -1,7 +1,6 @@
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { decodeRotation, ROTATION_BYTES } from '../database/rotationCodec';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
-import { SEGMENTS_PER_BOX } from '../database/segmentsFormat';
 
 /**
  * k-nearest-neighbour search over segments (method.md §2.4.1): the distance between the
@@ -10,66 +9,129 @@ import { SEGMENTS_PER_BOX } from '../database/segmentsFormat';
  * a distance on rotations (1 − |cos(θ/2)| grows with the angle θ between them, and q and −q
  * are the same rotation), not on raw quaternion components.
  *
- * Speed: boxes over SEGMENTS_PER_BOX consecutive segments bound the distance from below
- * (for m in a box, |±q − m|² ≥ the squared distance from ±q to the box, and
- * 1 − q·m = |q − m|²/2), so whole boxes are skipped once K candidates are closer; inside a
- * box, a segment's sum stops as soon as it exceeds the K-th best. A second level of boxes over
- * 64 segments skips four boxes at once; bones are summed in the order of how much their means
- * vary, so the sums exceed the bound early. The means are decoded once
- * at construction (segments × B × 4 floats); the search allocates nothing.
+ * Speed: at construction the means are sorted into a tree of bounding boxes (a k-d tree: each
+ * node splits its segments at the median of the quaternion component that varies most among
+ * them, down to leaves of at most LEAF_SEGMENTS). A box bounds the distance from below (for m in
+ * the box, |±q − m|² ≥ the squared distance from ±q to the box, and 1 − q·m = |q − m|²/2), so
+ * the search walks the tree nearest box first and skips every box whose bound is no closer than
+ * the K-th best found so far; inside a leaf, a segment's sum stops as soon as it exceeds the K-th
+ * best. Bones are summed in the order of how much their means vary, so sums exceed the bound
+ * early. Similar segments share leaves wherever they are in the file, so the cost grows with how
+ * many segments lie near the query rather than with the database's size. The means are decoded
+ * once, in tree order; the search allocates nothing.
  */
-/** Boxes per second-level group (4 × 16 = 64 segments), as motion-matching.md's two levels. */
-export const BOXES_PER_GROUP = 4;
+/** Most segments in a leaf of the tree. */
+export const LEAF_SEGMENTS = 16;
 
 export class SegmentSearch {
   readonly segments: number;
-  /** Decoded means [segments × B × 4], hemisphere w ≥ 0. */
-  readonly means: Float32Array;
+  /** Decoded means in tree order [segments × B × 4], hemisphere w ≥ 0. */
+  private readonly means: Float32Array;
+  /** Segment index at each tree position. */
+  private readonly order: Int32Array;
+  /** Per node: first position, end position (half-open), left child, right child (−1 in leaves). */
+  private readonly nodes: Int32Array;
+  /** Per node and bone: min xyzw, max xyzw of the means below it. */
   private readonly boxes: Float32Array;
-  /** Second level: boxes over BOXES_PER_GROUP consecutive boxes (64 segments), built at construction. */
-  private readonly groups: Float32Array;
+  private readonly nodeCount: number;
+  private readonly stackNodes: Int32Array;
+  private readonly stackBounds: Float64Array;
   private readonly boneList = new Int32Array(BONE_COUNT);
   /** Bones ordered by how much their means vary over the segments, most first: early exit comes sooner. */
   private readonly boneOrder = new Int32Array(BONE_COUNT);
 
   constructor(database: SegmentDatabase) {
-    this.segments = database.segments;
-    this.boxes = database.segmentBoxes;
-    const boxCount = Math.ceil(this.segments / SEGMENTS_PER_BOX);
-    const groupCount = Math.ceil(boxCount / BOXES_PER_GROUP);
-    this.groups = new Float32Array(groupCount * BONE_COUNT * 8);
-    for (let g = 0; g < groupCount; g++) {
+    const n = (this.segments = database.segments);
+    const decoded = new Float32Array(n * BONE_COUNT * 4);
+    for (let i = 0; i < n * BONE_COUNT; i++) {
+      decodeRotation(database.segmentMeans, i * ROTATION_BYTES, decoded, i * 4);
+      if (decoded[i * 4 + 3] < 0) for (let c = 0; c < 4; c++) decoded[i * 4 + c] = -decoded[i * 4 + c];
+    }
+    this.order = Int32Array.from({ length: n }, (_, s) => s);
+    const maxNodes = Math.max(1, 2 * Math.ceil(n / (LEAF_SEGMENTS / 2)));
+    this.nodes = new Int32Array(maxNodes * 4);
+    this.boxes = new Float32Array(maxNodes * BONE_COUNT * 8);
+    const key = new Float32Array(n);
+    let nodeCount = 0;
+    let depth = 0;
+    const build = (start: number, end: number, level: number): number => {
+      const node = nodeCount++;
+      depth = Math.max(depth, level);
+      const box = node * BONE_COUNT * 8;
       for (let i = 0; i < BONE_COUNT * 4; i++) {
-        const bone = i >> 2;
-        const c = i & 3;
-        let lo = Infinity;
-        let hi = -Infinity;
-        for (let box = g * BOXES_PER_GROUP; box < Math.min(boxCount, (g + 1) * BOXES_PER_GROUP); box++) {
-          lo = Math.min(lo, this.boxes[(box * BONE_COUNT + bone) * 8 + c]);
-          hi = Math.max(hi, this.boxes[(box * BONE_COUNT + bone) * 8 + 4 + c]);
-        }
-        this.groups[(g * BONE_COUNT + bone) * 8 + c] = lo;
-        this.groups[(g * BONE_COUNT + bone) * 8 + 4 + c] = hi;
+        const o = box + (i >> 2) * 8 + (i & 3);
+        this.boxes[o] = Infinity;
+        this.boxes[o + 4] = -Infinity;
       }
-    }
-    this.means = new Float32Array(database.segments * BONE_COUNT * 4);
-    for (let i = 0; i < database.segments * BONE_COUNT; i++) {
-      decodeRotation(database.segmentMeans, i * ROTATION_BYTES, this.means, i * 4);
-      if (this.means[i * 4 + 3] < 0) for (let c = 0; c < 4; c++) this.means[i * 4 + c] = -this.means[i * 4 + c];
-    }
+      for (let p = start; p < end; p++) {
+        const m = this.order[p] * BONE_COUNT * 4;
+        for (let i = 0; i < BONE_COUNT * 4; i++) {
+          const o = box + (i >> 2) * 8 + (i & 3);
+          const v = decoded[m + i];
+          if (v < this.boxes[o]) this.boxes[o] = v;
+          if (v > this.boxes[o + 4]) this.boxes[o + 4] = v;
+        }
+      }
+      this.nodes[node * 4] = start;
+      this.nodes[node * 4 + 1] = end;
+      this.nodes[node * 4 + 2] = -1;
+      this.nodes[node * 4 + 3] = -1;
+      if (end - start <= LEAF_SEGMENTS) return node;
+      let widest = 0;
+      let width = -1;
+      for (let i = 0; i < BONE_COUNT * 4; i++) {
+        const o = box + (i >> 2) * 8 + (i & 3);
+        if (this.boxes[o + 4] - this.boxes[o] > width) {
+          width = this.boxes[o + 4] - this.boxes[o];
+          widest = i;
+        }
+      }
+      if (width <= 0) return node; // all the same: one leaf, however many
+      const middle = (start + end) >> 1;
+      for (let p = start; p < end; p++) key[p] = decoded[this.order[p] * BONE_COUNT * 4 + widest];
+      selectNth(this.order, key, start, end, middle);
+      this.nodes[node * 4 + 2] = build(start, middle, level + 1);
+      this.nodes[node * 4 + 3] = build(middle, end, level + 1);
+      return node;
+    };
+    build(0, n, 0);
+    this.nodeCount = nodeCount;
+    this.stackNodes = new Int32Array(depth + 2);
+    this.stackBounds = new Float64Array(depth + 2);
+    this.means = new Float32Array(n * BONE_COUNT * 4);
+    for (let p = 0; p < n; p++) this.means.set(decoded.subarray(this.order[p] * BONE_COUNT * 4, (this.order[p] + 1) * BONE_COUNT * 4), p * BONE_COUNT * 4);
     const spread = new Float64Array(BONE_COUNT);
     for (let b = 0; b < BONE_COUNT; b++) {
-      // Mean of 1 − |m · m̄| over the segments, against the first segment's mean as a reference.
-      for (let s = 0; s < this.segments; s++) {
+      // Mean of 1 − |m · m̄| over the segments, against segment 0's mean as a reference.
+      const r = b * 4;
+      for (let s = 0; s < n; s++) {
         const m = (s * BONE_COUNT + b) * 4;
-        const r = b * 4;
-        const dot = this.means[m] * this.means[r] + this.means[m + 1] * this.means[r + 1] + this.means[m + 2] * this.means[r + 2] + this.means[m + 3] * this.means[r + 3];
+        const dot = decoded[m] * decoded[r] + decoded[m + 1] * decoded[r + 1] + decoded[m + 2] * decoded[r + 2] + decoded[m + 3] * decoded[r + 3];
         spread[b] += 1 - Math.abs(dot);
       }
     }
     Array.from({ length: BONE_COUNT }, (_, b) => b)
       .sort((a, b) => spread[b] - spread[a] || a - b)
       .forEach((bone, i) => (this.boneOrder[i] = bone));
+  }
+
+  /** Segments whose distance the last nearest() call started to sum (for tests and benchmarks). */
+  visited = 0;
+
+  /** Nodes in the tree (for tests and benchmarks). */
+  get treeNodes(): number {
+    return this.nodeCount;
+  }
+
+  /** Writes segment `segment`'s decoded mean rotations ([B × 4], w ≥ 0) into out at offset. */
+  segmentMean(segment: number, out: Float32Array, offset = 0): void {
+    const p = this.positionOf(segment);
+    out.set(this.means.subarray(p * BONE_COUNT * 4, (p + 1) * BONE_COUNT * 4), offset);
+  }
+
+  private positionOf(segment: number): number {
+    for (let p = 0; p < this.segments; p++) if (this.order[p] === segment) return p;
+    throw new RangeError(`segment ${segment} is not in the database (${this.segments} segments)`);
   }
 
   /**
@@ -83,25 +145,45 @@ export class SegmentSearch {
       const b = this.boneOrder[i];
       if (mask[b] && weights[b] > 0) this.boneList[bones++] = b;
     }
+    this.visited = 0;
+    if (k <= 0 || this.segments === 0) return 0;
     let found = 0;
-    const boxCount = Math.ceil(this.segments / SEGMENTS_PER_BOX);
-    for (let box = 0; box < boxCount; box++) {
-      if (box % BOXES_PER_GROUP === 0 && found === k) {
-        const worst = outDistances[k - 1];
-        if (this.lowerBound(this.groups, box / BOXES_PER_GROUP, query, weights, bones, worst) >= worst) {
-          box += BOXES_PER_GROUP - 1;
-          continue;
+    let visited = 0;
+    let top = 0;
+    this.stackNodes[top] = 0;
+    this.stackBounds[top++] = 0;
+    while (top > 0) {
+      const node = this.stackNodes[--top];
+      if (found === k && this.stackBounds[top] >= outDistances[k - 1]) continue;
+      const left = this.nodes[node * 4 + 2];
+      if (left >= 0) {
+        const right = this.nodes[node * 4 + 3];
+        const worst = found === k ? outDistances[k - 1] : Infinity;
+        const leftBound = this.lowerBound(left, query, weights, bones, worst);
+        const rightBound = this.lowerBound(right, query, weights, bones, worst);
+        // Farther child below the nearer one, so the nearer is searched first.
+        const near = leftBound <= rightBound ? left : right;
+        const far = near === left ? right : left;
+        const nearBound = near === left ? leftBound : rightBound;
+        const farBound = near === left ? rightBound : leftBound;
+        if (farBound < worst) {
+          this.stackNodes[top] = far;
+          this.stackBounds[top++] = farBound;
         }
+        if (nearBound < worst) {
+          this.stackNodes[top] = near;
+          this.stackBounds[top++] = nearBound;
+        }
+        continue;
       }
-      const worst = found === k ? outDistances[k - 1] : Infinity;
-      if (found === k && this.lowerBound(this.boxes, box, query, weights, bones, worst) >= worst) continue;
-      const last = Math.min(this.segments, (box + 1) * SEGMENTS_PER_BOX);
-      for (let s = box * SEGMENTS_PER_BOX; s < last; s++) {
+      const end = this.nodes[node * 4 + 1];
+      visited += end - this.nodes[node * 4];
+      for (let p = this.nodes[node * 4]; p < end; p++) {
         const limit = found === k ? outDistances[k - 1] : Infinity;
         let distance = 0;
         for (let i = 0; i < bones && distance < limit; i++) {
           const b = this.boneList[i];
-          const m = (s * BONE_COUNT + b) * 4;
+          const m = (p * BONE_COUNT + b) * 4;
           const q = b * 4;
           const dot = query[q] * this.means[m] + query[q + 1] * this.means[m + 1] + query[q + 2] * this.means[m + 2] + query[q + 3] * this.means[m + 3];
           distance += weights[b] * (1 - Math.abs(dot));
@@ -115,18 +197,20 @@ export class SegmentSearch {
           at--;
         }
         outDistances[at] = distance;
-        outSegments[at] = s;
+        outSegments[at] = this.order[p];
       }
     }
+    this.visited = visited;
     return found;
   }
 
-  /** Lower bound of D over the segments of box `box` of `boxes`, stopping once it reaches `limit`. */
-  private lowerBound(boxes: Float32Array, box: number, query: Float32Array, weights: Float32Array, bones: number, limit: number): number {
+  /** Lower bound of D over the segments below `node`, stopping once it reaches `limit`. */
+  private lowerBound(node: number, query: Float32Array, weights: Float32Array, bones: number, limit: number): number {
+    const boxes = this.boxes;
     let bound = 0;
     for (let i = 0; i < bones && bound < limit; i++) {
       const b = this.boneList[i];
-      const o = (box * BONE_COUNT + b) * 8;
+      const o = (node * BONE_COUNT + b) * 8;
       let plus = 0;
       let minus = 0;
       for (let c = 0; c < 4; c++) {
@@ -141,5 +225,37 @@ export class SegmentSearch {
       bound += (weights[b] * Math.min(plus, minus)) / 2;
     }
     return bound;
+  }
+}
+
+/**
+ * Reorders order[start, end) so that the entry at `nth` has the key it would have if sorted by
+ * key (ties by segment index, so the tree does not depend on the sort's luck), smaller before
+ * and larger after it. Quickselect; keys move with their entries.
+ */
+function selectNth(order: Int32Array, key: Float32Array, start: number, end: number, nth: number): void {
+  const less = (a: number, b: number) => key[a] < key[b] || (key[a] === key[b] && order[a] < order[b]);
+  const swap = (a: number, b: number) => {
+    const o = order[a];
+    order[a] = order[b];
+    order[b] = o;
+    const k = key[a];
+    key[a] = key[b];
+    key[b] = k;
+  };
+  let lo = start;
+  let hi = end - 1;
+  while (hi > lo) {
+    // Median of three as the pivot, moved to hi.
+    const mid = (lo + hi) >> 1;
+    if (less(mid, lo)) swap(mid, lo);
+    if (less(hi, lo)) swap(hi, lo);
+    if (less(mid, hi)) swap(mid, hi);
+    let store = lo;
+    for (let i = lo; i < hi; i++) if (less(i, hi)) swap(i, store++);
+    swap(store, hi);
+    if (store === nth) return;
+    if (store < nth) lo = store + 1;
+    else hi = store - 1;
   }
 }
