@@ -1,4 +1,5 @@
-import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
+import { Quaternion, Vector3 } from 'three';
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics } from '../skeleton/forwardKinematics';
 import { SENSED_BONES } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
@@ -32,6 +33,14 @@ const STANDING_FRACTION = 0.95;
 const SENSOR_KEY = -2;
 const ORIGIN: readonly number[] = [0, 0, 0];
 const NO_KEY = -1;
+/** Source keys of a bone whose direction is sensed and whose twist comes from segment s: DIRECTION_KEY − s. */
+const DIRECTION_KEY = -3;
+const segmentWorld = new Quaternion();
+const sensedWorld = new Quaternion();
+const parentWorld = new Quaternion();
+const segmentDirection = new Vector3();
+const sensedDirection = new Vector3();
+const directionSwing = new Quaternion();
 
 /** Copies `count` quaternions between flat arrays (no subarray views: they allocate). */
 function copyRotations(from: Float32Array, fromOffset: number, to: Float32Array, toOffset: number, count: number): void {
@@ -238,8 +247,10 @@ export class Synthesizer {
     for (let b = 0; b < BONE_COUNT; b++) {
       const parent = BONE_PARENT[b];
       const o = b * 4;
-      const key = sensed[b] ? SENSOR_KEY : this.segment;
-      if (sensed[b]) {
+      const directionOnly = sensed[b] === 1 && observation.boneDirectionOnly[b] === 1 && parent >= 0;
+      const key = !sensed[b] ? this.segment : directionOnly ? DIRECTION_KEY - this.segment : SENSOR_KEY;
+      if (directionOnly) this.directionTarget(observation, b);
+      else if (sensed[b]) {
         if (parent < 0) copyRotations(observation.worldRotations, o, this.target, o, 1);
         else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.target, o);
       } else {
@@ -254,7 +265,7 @@ export class Synthesizer {
         // Velocity of the new source over the last frame, when it has one.
         let hasTargetVelocity = false;
         if (key === SENSOR_KEY && this.sourceKey[b] === SENSOR_KEY) hasTargetVelocity = true;
-        if (key !== SENSOR_KEY && this.frame - 1 >= this.clipStartOf(this.frame)) {
+        if (key >= 0 && this.frame - 1 >= this.clipStartOf(this.frame)) {
           this.frames.boneLocal(this.frame - 1, b, this.previousTarget, o);
           if (b === hips) removeHeading(this.previousTarget, o, databaseHeading - wantedHeading, this.previousTarget, o);
           hasTargetVelocity = true;
@@ -286,6 +297,25 @@ export class Synthesizer {
     this.outputHeading = headingOf(this.world, hips * 4);
     this.headingKnown = observation.headingSensed;
     if (!observation.headingSensed || observation.boneSensed[hips]) this.filteredHeading = this.outputHeading;
+  }
+
+  /**
+   * Target of a bone whose direction is sensed but not its twist (observation.boneDirectionOnly):
+   * the segment's rotation of the bone under the output's parent, swung by the shortest arc onto
+   * the sensed direction. Keeps the segment's twist, so the bones below it (filled from the
+   * segment) do not spin about the limb when its end joint stops being reliable.
+   */
+  private directionTarget(observation: CanonicalObservation, bone: number): void {
+    const o = bone * 4;
+    parentWorld.fromArray(this.world, BONE_PARENT[bone] * 4);
+    segmentWorld.fromArray(this.databaseLocal, o).premultiply(parentWorld);
+    sensedWorld.fromArray(observation.worldRotations, o);
+    segmentDirection.fromArray(REST_END_SITES, bone * 3).normalize();
+    sensedDirection.copy(segmentDirection).applyQuaternion(sensedWorld);
+    segmentDirection.applyQuaternion(segmentWorld);
+    directionSwing.setFromUnitVectors(segmentDirection, sensedDirection);
+    segmentWorld.premultiply(directionSwing).premultiply(parentWorld.invert());
+    segmentWorld.toArray(this.target, o);
   }
 
   private clipStartOf(frame: number): number {

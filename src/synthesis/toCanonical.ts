@@ -25,6 +25,12 @@ export interface CanonicalObservation {
   jointPositions: Float32Array;
   worldRotations: Float32Array;
   boneSensed: Uint8Array;
+  /**
+   * 1 where a sensed bone's direction is measured but not its twist about itself: an upper arm
+   * or thigh whose hand or foot is not used (the end joint's bend plane sets that twist). The
+   * synthesis takes such a bone's twist from the segment.
+   */
+  boneDirectionOnly: Uint8Array;
   rootPosition: Float32Array;
   rootSensed: boolean;
   heading: number;
@@ -36,6 +42,7 @@ export function createCanonicalObservation(): CanonicalObservation {
     jointPositions: new Float32Array(SENSOR_JOINT_COUNT * 3),
     worldRotations: new Float32Array(BONE_COUNT * 4),
     boneSensed: new Uint8Array(BONE_COUNT),
+    boneDirectionOnly: new Uint8Array(BONE_COUNT),
     rootPosition: new Float32Array(3),
     rootSensed: false,
     heading: 0,
@@ -164,6 +171,7 @@ function wrapAngle(angle: number): number {
  */
 export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalObservation): void {
   out.boneSensed.fill(0);
+  out.boneDirectionOnly.fill(0);
   out.rootSensed = false;
   out.headingSensed = false;
   for (let j = 0; j < SENSOR_JOINT_COUNT; j++) sensorToCanonicalPosition(frame.positions, j * 3, out.jointPositions, j * 3);
@@ -318,6 +326,7 @@ function limb(
   }
   limbRotation(parent, upperBone, upperDirection, endKnown ? lowerDirection : null, axis, upperWorld);
   store(out, upperBone, upperWorld);
+  if (!endKnown) out.boneDirectionOnly[upperBone] = 1;
   if (endKnown) {
     limbRotation(upperWorld, lowerBone, lowerDirection, null, axis, lowerWorld);
     store(out, lowerBone, lowerWorld);

@@ -133,6 +133,39 @@ describe('Synthesizer', () => {
     for (let i = 1; i < steps.length; i++) expect(Math.abs(steps[i] - steps[i - 1])).toBeLessThan(settled * 0.12);
   });
 
+  it('must not spin a bent arm about itself when only its hand stops being reliable', () => {
+    // The hand's bend plane sets the upper arm's twist; without the hand only the arm's direction
+    // is known, and the forearm (now from the segment) must not swing round with a new twist.
+    const synthesizer = new Synthesizer(database, { halfLife: 0.15 });
+    const pose = restPose();
+    pose.set(axisAngle([0, 0, 1], -0.6), BONE_INDEX.leftUpperArm * 4);
+    pose.set(axisAngle([0, 1, 0], 1.5), BONE_INDEX.leftLowerArm * 4); // elbow bent 86°, forearm forward
+    const frame = sensorFrameOfPose(pose, [0, 1, -2.5]);
+    const withoutLeftHand = ALL.slice();
+    withoutLeftHand[SENSOR_INDEX.leftHand] = 0;
+    const hands: number[][] = [];
+    const upperArm: Float32Array[] = [];
+    for (let i = 0; i < 40; i++) {
+      const observation = run(synthesizer, frame, i < 10 ? ALL : withoutLeftHand);
+      if (i === 10) expect(observation.boneDirectionOnly[BONE_INDEX.leftUpperArm]).toBe(1);
+      hands.push(Array.from(synthesizer.positions.subarray(BONE_INDEX.leftHand * 3, BONE_INDEX.leftHand * 3 + 3)));
+      upperArm.push(synthesizer.rotations.slice());
+    }
+    const step = (i: number) => Math.hypot(hands[i][0] - hands[i - 1][0], hands[i][1] - hands[i - 1][1], hands[i][2] - hands[i - 1][2]);
+    expect(step(10)).toBeLessThan(0.002); // metres: the still arm does not move at the switch
+    // Then the forearm blends toward the segment's without a jump in speed.
+    const settled = Math.hypot(hands[39][0] - hands[9][0], hands[39][1] - hands[9][1], hands[39][2] - hands[9][2]);
+    for (let i = 11; i < 40; i++) {
+      expect(step(i)).toBeLessThan(settled * 0.25);
+      expect(Math.abs(step(i) - step(i - 1))).toBeLessThan(settled * 0.12);
+    }
+    expect(angleBetween(upperArm[9], upperArm[10], BONE_INDEX.leftUpperArm)).toBeLessThan(2e-3);
+    // The elbow stays where the sensor put it.
+    const elbow = synthesizer.positions.subarray(BONE_INDEX.leftLowerArm * 3, BONE_INDEX.leftLowerArm * 3 + 3);
+    const sensedElbow = frame.positions.subarray(SENSOR_INDEX.leftElbow * 3, SENSOR_INDEX.leftElbow * 3 + 3);
+    expect(Math.hypot(elbow[0] * 1000 - sensedElbow[0], elbow[1] * 1000 - sensedElbow[1], -elbow[2] * 1000 - sensedElbow[2])).toBeLessThan(15);
+  });
+
   it('must never read hidden joints in privacy mode', () => {
     const pose = restPose();
     const results: Float32Array[] = [];
