@@ -29,11 +29,15 @@ const q = new Quaternion();
  * Foot contact + lock for legs that come from a segment: while the segment says a foot is
  * planted, its ankle stays where it was planted (two-bone IK on the leg), so the avatar's feet
  * do not slide when the body is moved under the sensed head and shoulders. Locks blend in and
- * out over LOCK_BLEND and release past UNLOCK_RADIUS. The foot keeps its world orientation.
+ * out over LOCK_BLEND (smoothstep) and release past UNLOCK_RADIUS; a foot released that way is
+ * not locked again until the segment lifts it, so an over-stretched leg slides back once instead
+ * of stuttering between lock and release. The foot keeps its world orientation.
  */
 export class FootLock {
   private readonly locked = new Uint8Array(2);
   private readonly weight = new Float32Array(2);
+  /** 1 after a release past UNLOCK_RADIUS, until the segment lifts the foot. */
+  private readonly waitForLift = new Uint8Array(2);
   private readonly lockPosition = new Float32Array(6);
   /** Where each ankle was drawn last (after IK), metres. */
   private readonly drawn = new Float32Array(6);
@@ -41,6 +45,7 @@ export class FootLock {
 
   reset(): void {
     this.locked.fill(0);
+    this.waitForLift.fill(0);
     this.weight.fill(0);
   }
 
@@ -65,7 +70,8 @@ export class FootLock {
       }
       ankle.fromArray(positions as unknown as number[], leg.foot * 3);
       const planted = (contacts & leg.bit) !== 0;
-      if (planted && !this.locked[i]) {
+      if (!planted) this.waitForLift[i] = 0;
+      if (planted && !this.locked[i] && !this.waitForLift[i]) {
         // Plant the foot where it is drawn: while a released lock still blends out that is
         // between the old lock point and the segment's foot, not the segment's foot itself.
         this.locked[i] = 1;
@@ -73,14 +79,19 @@ export class FootLock {
         else ankle.toArray(this.lockPosition as unknown as number[], i * 3);
       }
       goal.fromArray(this.lockPosition as unknown as number[], i * 3);
-      if (this.locked[i] && (!planted || ankle.distanceTo(goal) > UNLOCK_RADIUS)) this.locked[i] = 0;
+      if (this.locked[i] && (!planted || ankle.distanceTo(goal) > UNLOCK_RADIUS)) {
+        this.locked[i] = 0;
+        if (planted) this.waitForLift[i] = 1;
+      }
       const step = dt / LOCK_BLEND;
       this.weight[i] = this.locked[i] ? Math.min(1, this.weight[i] + step) : Math.max(0, this.weight[i] - step);
       if (this.weight[i] <= 0) {
         ankle.toArray(this.drawn as unknown as number[], i * 3);
         continue;
       }
-      goal.lerp(ankle, 1 - this.weight[i]);
+      // Smoothstep of the ramp: the drawn foot's velocity has no step where a blend starts or ends.
+      const w = this.weight[i];
+      goal.lerp(ankle, 1 - w * w * (3 - 2 * w));
       hip.fromArray(positions as unknown as number[], leg.upper * 3);
       knee.fromArray(positions as unknown as number[], leg.lower * 3);
       solveTwoBoneIk(hip, knee, ankle, goal, upperCorrection, lowerCorrection);
