@@ -60,7 +60,8 @@ export function writeSegmentDatabase(content: SegmentDatabaseContent): Uint8Arra
     view.setUint32(at + 16, entry.offset, true);
     view.setUint32(at + 20, entry.bytes, true);
     const array = arrays[entry.name];
-    // Typed arrays are little-endian on every platform this runs on (x86-64, ARM); checked at load.
+    // Typed arrays use the platform's byte order, little-endian on every platform this runs on
+    // (x86-64, ARM); a big-endian host would need a byte swap here and in the reader.
     out.set(new Uint8Array(array.buffer, array.byteOffset, entry.bytes), entry.offset);
   });
   return out;

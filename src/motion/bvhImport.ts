@@ -1,7 +1,7 @@
 import { Bone, Quaternion, Vector3, type QuaternionKeyframeTrack, type VectorKeyframeTrack } from 'three';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
 import { BONE_COUNT, BONE_PARENT, CANONICAL_BONES, REST_END_SITES, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
-import { CMU_TO_CANONICAL, CMU_UNIT_METRES } from './cmuSkeletonMap';
+import { CMU_TO_CANONICAL } from './cmuSkeletonMap';
 import { MotionImportError } from './MotionImportError';
 import { alignClipToFloor } from './alignToFloor';
 import { resampleMotion } from './resampleMotion';
@@ -28,8 +28,6 @@ export interface BvhImportOptions {
   dropTPose?: 'auto' | boolean;
   /** Output frame rate (the database and the sensor run at 30 fps). */
   fps?: number;
-  /** Metres per BVH unit (CMU: 1/0.45 inch). */
-  unitMetres?: number;
 }
 
 export interface BvhImportResult {
@@ -95,7 +93,6 @@ export function importBvh(text: string, options: BvhImportOptions): BvhImportRes
   const first = droppedTPose ? 1 : 0;
   const sourceFrames = frameCount - first;
 
-  const unit = options.unitMetres ?? CMU_UNIT_METRES;
   // Rest world positions of the BVH joints (BVH rest rotations are identity: offsets add up).
   const restWorld = bones.map(() => new Vector3());
   bones.forEach((bone, index) => {
@@ -114,11 +111,12 @@ export function importBvh(text: string, options: BvhImportOptions): BvhImportRes
     alignment[c].setFromUnitVectors(canonicalDir, sourceDir);
   });
 
-  // Root scale: the canonical leg length over the source's, so the canonical feet track the floor.
+  // Root scale: the canonical leg length (metres) over the source's (file units), so the canonical
+  // feet track the floor whatever unit the file uses.
   const legLength = (upLeg: string, foot: string) => restWorld[boneIndex.get(foot)!].distanceTo(restWorld[boneIndex.get(upLeg)!]);
-  const sourceLeg = unit * 0.5 * (legLength('LeftUpLeg', 'LeftFoot') + legLength('RightUpLeg', 'RightFoot'));
+  const sourceLeg = 0.5 * (legLength('LeftUpLeg', 'LeftFoot') + legLength('RightUpLeg', 'RightFoot'));
   const canonicalLeg = Math.hypot(REST_OFFSETS[15 * 3 + 1], REST_OFFSETS[16 * 3 + 1]) === 0 ? 1 : Math.abs(REST_OFFSETS[15 * 3 + 1]) + Math.abs(REST_OFFSETS[16 * 3 + 1]);
-  const rootScale = (canonicalLeg / sourceLeg) * unit;
+  const rootScale = canonicalLeg / sourceLeg;
 
   const rotations = new Float32Array(sourceFrames * BONE_COUNT * 4);
   const rootPositions = new Float32Array(sourceFrames * 3);

@@ -38,6 +38,3 @@ export const CMU_TO_CANONICAL: Readonly<Record<CanonicalBoneName, CmuBoneSource>
   rightFoot: { source: 'RightFoot', target: 'RightToeBase' },
   rightToes: { source: 'RightToeBase', target: 'RightToeBase/end' },
 });
-
-/** CMU's length unit in metres: 1/0.45 inch. */
-export const CMU_UNIT_METRES = 0.0254 / 0.45;

@@ -1,7 +1,6 @@
 import { Quaternion, Vector3 } from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { importBvh } from '../../src/motion/bvhImport';
-import { CMU_UNIT_METRES } from '../../src/motion/cmuSkeletonMap';
 import { MotionImportError } from '../../src/motion/MotionImportError';
 import { REST_TOE_HEIGHT } from '../../src/motion/alignToFloor';
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS, REST_ROOT_POSITION } from '../../src/skeleton/canonicalSkeleton';
@@ -13,7 +12,7 @@ import { CMU_TEST_LEG_UNITS, cmuBvhText, cmuSkeleton } from './cmuBvh';
 const FRAME_TIME_120 = (1 / 120).toFixed(12);
 /** The importer's documented root scale: canonical leg / source leg (metres) · unit. */
 const CANONICAL_LEG = 0.84;
-const ROOT_SCALE = (CANONICAL_LEG / (CMU_TEST_LEG_UNITS * CMU_UNIT_METRES)) * CMU_UNIT_METRES;
+const ROOT_SCALE = CANONICAL_LEG / CMU_TEST_LEG_UNITS;
 
 function rotationOf(rotations: Float32Array, frame: number, bone: number): Float32Array {
   return rotations.subarray((frame * BONE_COUNT + bone) * 4, (frame * BONE_COUNT + bone) * 4 + 4);
