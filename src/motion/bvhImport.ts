@@ -76,7 +76,7 @@ export function importBvh(text: string, options: BvhImportOptions): BvhImportRes
   if (!rootTrack || frameCount < 2) {
     throw new MotionImportError('BVH_NO_FRAMES', `${name}: the MOTION section has fewer than 2 frames; nothing to import`);
   }
-  const fileFps = 1 / (rootTrack.times[1] - rootTrack.times[0]);
+  const fileFps = wholeFrameRate(1 / (rootTrack.times[1] - rootTrack.times[0]));
   const sourceFps = options.sourceFps ?? fileFps;
   if (!Number.isFinite(sourceFps) || sourceFps <= 0 || sourceFps > 1000) {
     throw new MotionImportError('BVH_BAD_FRAME_RATE', `${name}: frame rate ${sourceFps} is not usable; give one between 1 and 1000 fps with a per-file override`);
@@ -149,4 +149,14 @@ export function importBvh(text: string, options: BvhImportOptions): BvhImportRes
   const clip = resampleMotion(sourceClip, options.fps ?? 30);
   alignClipToFloor(clip);
   return { clip, sourceFps, sourceFrames, droppedTPose };
+}
+
+/**
+ * A BVH "Frame Time" is printed with a few decimals (CMU: 0.0083333), so its inverse misses the
+ * intended whole rate (120.0005 fps), and resampling would lose the clip's last frame to the
+ * difference. Rates within 1e-4 (relative) of a whole number are taken as that number.
+ */
+export function wholeFrameRate(fps: number): number {
+  const whole = Math.round(fps);
+  return whole > 0 && Math.abs(fps - whole) <= whole * 1e-4 ? whole : fps;
 }

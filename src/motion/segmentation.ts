@@ -8,7 +8,9 @@
  * accumulated frame by frame; the first frame h where it exceeds g_threshold closes the segment
  * [t_s, h) and starts the next one at h. (The paper writes the segment as (t_s, h]; with t_s
  * reset to h the same frames belong to one segment each, and the clip's first frame is kept.)
- * The last, unfinished segment of a clip is kept as it is.
+ * The last, unfinished segment of a clip is kept as it is, unless it is shorter than
+ * minimumSplitPart(T): then it joins the segment before it (a tail of a frame or two carries no
+ * motion; equation 3 below still splits the joined segment if it is too long).
  * Equation 3: a segment of T_threshold frames or more is split at the frame of largest
  * whole-body speed t_d = argmax_t Σ_j |g^j(t) − g^j(t − 1)|, repeatedly, until every part is
  * shorter than T_threshold. The split frame is searched in the interior, leaving at least
@@ -92,6 +94,8 @@ export function segmentClip(positions: ArrayLike<number>, frames: number, joints
     throw new RangeError(`segment thresholds must be g > 0 and T ≥ 2 (got g = ${thresholds.gThreshold}, T = ${thresholds.tThreshold})`);
   }
   const coarse = segmentByPoseDistance(positions, frames, joints, thresholds.gThreshold);
+  const last = coarse.length - 2;
+  if (last >= 2 && coarse[last + 1] - coarse[last] < minimumSplitPart(thresholds.tThreshold)) coarse.splice(last - 1, 2);
   const ranges: number[] = [];
   for (let i = 0; i < coarse.length; i += 2) splitLongSegment(positions, joints, coarse[i], coarse[i + 1], thresholds.tThreshold, ranges);
   return ranges;

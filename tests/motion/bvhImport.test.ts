@@ -1,6 +1,6 @@
 import { Quaternion, Vector3 } from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import { importBvh } from '../../src/motion/bvhImport';
+import { importBvh, wholeFrameRate } from '../../src/motion/bvhImport';
 import { MotionImportError } from '../../src/motion/MotionImportError';
 import { REST_TOE_HEIGHT } from '../../src/motion/alignToFloor';
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS, REST_ROOT_POSITION } from '../../src/skeleton/canonicalSkeleton';
@@ -67,6 +67,21 @@ describe('importBvh', () => {
     const lowestFrame = Array.from({ length: clip.frames }, (_, f) => clip.rootPositions[f * 3 + 1]).indexOf(lowest);
     forwardKinematics(clip.rotations, clip.rootPositions.subarray(lowestFrame * 3, lowestFrame * 3 + 3), REST_OFFSETS, positions, world, lowestFrame * BONE_COUNT * 4);
     expect(positions[BONE_INDEX.leftToes * 3 + 1]).toBeCloseTo(REST_TOE_HEIGHT, 5);
+  });
+
+  it("must read CMU's rounded frame time 0.0083333 as 120 fps and keep the clip's last frame", () => {
+    const text = cmuBvhText({ frames: 121, frameTime: '0.0083333', root: (f) => [0.1 * f, 17, 0] });
+    const result = importBvh(text, { name: 'rounded', dropTPose: false });
+    expect(result.sourceFps).toBe(120);
+    expect(result.clip.frames).toBe(31);
+    expect(result.clip.rootPositions[30 * 3]).toBeCloseTo(12 * ROOT_SCALE, 5);
+  });
+
+  it('must take a rate as whole only within 1e-4 of a whole number', () => {
+    expect(wholeFrameRate(1 / 0.0083333)).toBe(120);
+    expect(wholeFrameRate(1 / 0.033333)).toBe(30);
+    expect(wholeFrameRate(29.97)).toBe(29.97);
+    expect(wholeFrameRate(0.4)).toBe(0.4);
   });
 
   it('must resample 120 fps to 30 fps: a quarter of the frames, at every fourth source frame', () => {

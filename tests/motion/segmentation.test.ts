@@ -69,6 +69,18 @@ describe('segmentation', () => {
     expect(segmentByPoseDistance(positions, frames, 1, 0.5)).toEqual([0, frames]);
   });
 
+  it('must join a last segment shorter than max(2, ⌊T/4⌋) frames to the one before it', () => {
+    // Constant speed cuts every 4 frames; 41 frames leave a 1-frame tail [40, 41).
+    const positions = motionFromSpeeds(new Array(41).fill(0.3));
+    expect(pairs(segmentByPoseDistance(positions, 41, 3, 1)).at(-1)).toEqual([40, 41]);
+    const ranges = segmentClip(positions, 41, 3, { gThreshold: 1, tThreshold: 8 });
+    expectCover(ranges, 41);
+    expect(pairs(ranges).at(-1)).toEqual([36, 41]);
+    // A tail of minimumSplitPart frames or more stays as it is.
+    const longer = segmentClip(motionFromSpeeds(new Array(42).fill(0.3)), 42, 3, { gThreshold: 1, tThreshold: 8 });
+    expect(pairs(longer).at(-1)).toEqual([40, 42]);
+  });
+
   it('must keep a still pose as one segment', () => {
     const frames = 25;
     const positions = motionFromSpeeds(new Array(frames).fill(0));

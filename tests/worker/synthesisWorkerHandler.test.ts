@@ -5,6 +5,7 @@ import { SynthesisWorkerHandler } from '../../src/worker/synthesisWorkerHandler'
 import type { WorkerReply } from '../../src/worker/messages';
 import { parseRecordingText } from '../../src/recording/parseRecordingLine';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
+import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
 
 const databaseFile = fileURLToPath(new URL('../../public/segments.bin', import.meta.url));
 const recording = parseRecordingText(readFileSync(fileURLToPath(new URL('../fixtures/eval-mixed.skel.jsonl', import.meta.url)), 'utf8'));
@@ -35,8 +36,10 @@ describe('SynthesisWorkerHandler', () => {
     expect(reply.type).toBe('ready');
     if (reply.type !== 'ready') return;
     expect(reply.id).toBe(1);
-    expect(reply.frames).toBe(19764);
-    expect(reply.segments).toBeGreaterThan(1000);
+    const shipped = readSegmentDatabase(databaseBuffer());
+    expect(shipped.segments).toBeGreaterThan(1000);
+    expect(reply.frames).toBe(shipped.frames);
+    expect(reply.segments).toBe(shipped.segments);
   });
 
   it('must reject a database that is not an ArrayBuffer or is corrupt, with BAD_DATABASE', () => {

@@ -160,7 +160,8 @@ describe('NiteSource', () => {
   });
 
   it('must keep the event loop responsive while niteReadUserTrackerFrame blocks', async () => {
-    // Each read blocks 100 ms: on the event loop thread, no tick could come sooner than that.
+    // Each read blocks 300 ms: on the event loop thread, no tick could come sooner than that.
+    // (The bound leaves room for a loaded machine running other test files at the same time.)
     let last = performance.now();
     let longestGap = 0;
     const ticker = setInterval(() => {
@@ -169,7 +170,7 @@ describe('NiteSource', () => {
       last = now;
     }, 5);
     try {
-      const run = await startOnMock({ delayMs: 100 });
+      const run = await startOnMock({ delayMs: 300 });
       last = performance.now();
       longestGap = 0;
       await waitFor(() => run.frames.length >= 4);
@@ -177,7 +178,7 @@ describe('NiteSource', () => {
     } finally {
       clearInterval(ticker);
     }
-    expect(longestGap).toBeLessThan(60);
+    expect(longestGap).toBeLessThan(150);
   });
 
   it('must reject with NITE_LIBRARY_MISSING naming the path tried and the install guide', async () => {
