@@ -88,11 +88,19 @@ export class Peer {
     this.sendControl(encodeMessage({ type: 'error', code, message }), 'error');
   }
 
+  /**
+   * Whether this peer may send config (the room's privacy): the room's publisher, or a viewer on
+   * the bridge's own machine (loopback) of a room fed by the bridge's own source.
+   */
+  get mayConfigure(): boolean {
+    return this.role === 'publisher' || (this.local && this.room.localSource !== null);
+  }
+
   /** Sends the hello describing this peer's role and room. */
   sendHello(): void {
     const room = this.room;
     const info = room.sourceInfo;
-    this.sendControl(encodeMessage({ type: 'hello', protocol: PROTOCOL_VERSION, role: this.role, room: room.name, privacy: room.privacy, fps: info.fps, source: info.source }));
+    this.sendControl(encodeMessage({ type: 'hello', protocol: PROTOCOL_VERSION, role: this.role, room: room.name, privacy: room.privacy, fps: info.fps, source: info.source, mayConfigure: this.mayConfigure }));
   }
 
   /** Starts the close handshake with `code` and `reason`; terminates the socket if the client does not finish it. */

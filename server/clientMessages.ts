@@ -97,7 +97,7 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
       case 'config':
         // The sender decides what leaves its machine: the room's publisher, or a page on the
         // bridge's own machine watching the bridge's own source (the privacy switch).
-        if (peer.role !== 'publisher' && !(peer.local && peer.room.localSource !== null)) {
+        if (!peer.mayConfigure) {
           return reject(peer, 'NOT_ALLOWED', "only the room's publisher, or a page on the sensor's own computer, may change its config");
         }
         peer.room.privacyFlag = message.privacy;

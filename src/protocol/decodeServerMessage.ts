@@ -1,7 +1,7 @@
 import { RecordingError } from '../recording/RecordingError';
 import { validateFrame } from '../recording/validateRecording';
 import { parseMessageObject } from './decodeClientMessage';
-import type { ServerMessage } from './messages';
+import type { ServerHello, ServerMessage } from './messages';
 import { isProtocolErrorCode, type DecodeResult, type ProtocolErrorCode } from './protocolErrors';
 import { PROTOCOL_VERSION } from './protocolLimits';
 
@@ -31,10 +31,10 @@ export function decodeServerMessage(text: string): DecodeResult<ServerMessage> {
       if (typeof value.privacy !== 'boolean') return failure('BAD_MESSAGE', 'hello.privacy: expected true or false');
       if (typeof value.fps !== 'number' || !(value.fps > 0)) return failure('BAD_MESSAGE', 'hello.fps: expected a positive number');
       if (typeof value.source !== 'string') return failure('BAD_MESSAGE', 'hello.source: expected a string');
-      return {
-        ok: true,
-        message: { type: 'hello', protocol: PROTOCOL_VERSION, role: value.role, room: value.room, privacy: value.privacy, fps: value.fps, source: value.source },
-      };
+      if (value.mayConfigure !== undefined && typeof value.mayConfigure !== 'boolean') return failure('BAD_MESSAGE', 'hello.mayConfigure: expected true or false');
+      const hello: ServerHello = { type: 'hello', protocol: PROTOCOL_VERSION, role: value.role, room: value.room, privacy: value.privacy, fps: value.fps, source: value.source };
+      if (value.mayConfigure !== undefined) hello.mayConfigure = value.mayConfigure;
+      return { ok: true, message: hello };
     }
     case 'frame': {
       if (typeof value.room !== 'string') return failure('BAD_MESSAGE', 'frame.room: expected a string');

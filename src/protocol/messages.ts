@@ -23,6 +23,12 @@ export interface ServerHello {
   fps: number;
   /** Free text describing the room's source (recording header `source`). */
   source: string;
+  /**
+   * Whether this connection may send `config` (change the room's privacy): the room's
+   * publisher, or a page on the bridge's own machine watching the bridge's own source.
+   * Absent from bridges older than this field; a client then learns it from the first config.
+   */
+  mayConfigure?: boolean;
 }
 
 export interface ServerFrame {

@@ -14,6 +14,9 @@ describe('encodeMessage and decodeServerMessage', () => {
   it('must round-trip hello, config and error', () => {
     const hello = { type: 'hello', protocol: 1, role: 'viewer', room: 'default', privacy: true, fps: 30, source: 'replay' } as const;
     expect(decodeServerMessage(encodeMessage(hello))).toEqual({ ok: true, message: hello });
+    const allowed = { ...hello, mayConfigure: true };
+    expect(decodeServerMessage(encodeMessage(allowed))).toEqual({ ok: true, message: allowed });
+    expect(decodeServerMessage(JSON.stringify({ ...hello, mayConfigure: 'yes' }))).toMatchObject({ ok: false, error: { code: 'BAD_MESSAGE' } });
     const config = { type: 'config', room: 'r', privacy: false } as const;
     expect(decodeServerMessage(encodeMessage(config))).toEqual({ ok: true, message: config });
     const error = { type: 'error', code: 'NOT_ALLOWED', message: 'no' } as const;

@@ -26,8 +26,9 @@ describe('bridge', () => {
     const b = await start();
     const viewer = await connectClient(b.socketUrl);
     const other = await connectClient(`${b.socketUrl}?room=elsewhere`);
-    expect(await viewer.waitFor((m) => m.type === 'hello')).toEqual({ type: 'hello', protocol: 1, role: 'viewer', room: 'default', privacy: false, fps: 30, source: 'manual test source' });
-    expect(await other.waitFor((m) => m.type === 'hello')).toMatchObject({ room: 'elsewhere', source: '' });
+    expect(await viewer.waitFor((m) => m.type === 'hello')).toEqual({ type: 'hello', protocol: 1, role: 'viewer', room: 'default', privacy: false, fps: 30, source: 'manual test source', mayConfigure: true });
+    // A room the bridge's own source does not feed: only its publisher may change it.
+    expect(await other.waitFor((m) => m.type === 'hello')).toMatchObject({ room: 'elsewhere', source: '', mayConfigure: false });
     source.emit(makeFrame(0, 0));
     source.emit(makeFrame(33, 1));
     const second = await viewer.waitFor((m) => isFrame(m) && m.seq === 1);
@@ -94,8 +95,9 @@ describe('bridge', () => {
     const b = await start({ publishToken: 'correct horse' });
     const viewer = await connectClient(`${b.socketUrl}?room=studio`);
     const publisher = await connectClient(`${b.socketUrl}?room=studio`);
+    expect(await viewer.waitFor((m) => m.type === 'hello')).toMatchObject({ mayConfigure: false });
     publisher.send(PUBLISHER_HELLO);
-    await publisher.waitFor((m) => m.role === 'publisher');
+    expect(await publisher.waitFor((m) => m.role === 'publisher')).toMatchObject({ mayConfigure: true });
     publisher.send({ type: 'config', privacy: true });
     expect(await viewer.waitFor((m) => m.type === 'config')).toEqual({ type: 'config', room: 'studio', privacy: true });
     expect(await publisher.waitFor((m) => m.type === 'config')).toMatchObject({ privacy: true });
