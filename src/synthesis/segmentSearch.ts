@@ -10,8 +10,9 @@ import type { SegmentDatabase } from '../database/SegmentDatabase';
  * are the same rotation), not on raw quaternion components.
  *
  * Speed: at construction the means are sorted into a tree of bounding boxes (a k-d tree: each
- * node splits its segments at the median of the quaternion component that varies most among
- * them, down to leaves of at most LEAF_SEGMENTS). A box bounds the distance from below (for m in
+ * node splits its segments at the median of the quaternion component along which its cell is
+ * widest, down to leaves of at most LEAF_SEGMENTS; each node's box is then the exact box of its
+ * segments). A box bounds the distance from below (for m in
  * the box, |±q − m|² ≥ the squared distance from ±q to the box, and 1 − q·m = |q − m|²/2), so
  * the search walks the tree nearest box first and skips every box whose bound is no closer than
  * the K-th best found so far; inside a leaf, a segment's sum stops as soon as it exceeds the K-th
@@ -51,53 +52,10 @@ export class SegmentSearch {
     const maxNodes = Math.max(1, 2 * Math.ceil(n / (LEAF_SEGMENTS / 2)));
     this.nodes = new Int32Array(maxNodes * 4);
     this.boxes = new Float32Array(maxNodes * BONE_COUNT * 8);
-    const key = new Float32Array(n);
-    let nodeCount = 0;
-    let depth = 0;
-    const build = (start: number, end: number, level: number): number => {
-      const node = nodeCount++;
-      depth = Math.max(depth, level);
-      const box = node * BONE_COUNT * 8;
-      for (let i = 0; i < BONE_COUNT * 4; i++) {
-        const o = box + (i >> 2) * 8 + (i & 3);
-        this.boxes[o] = Infinity;
-        this.boxes[o + 4] = -Infinity;
-      }
-      for (let p = start; p < end; p++) {
-        const m = this.order[p] * BONE_COUNT * 4;
-        for (let i = 0; i < BONE_COUNT * 4; i++) {
-          const o = box + (i >> 2) * 8 + (i & 3);
-          const v = decoded[m + i];
-          if (v < this.boxes[o]) this.boxes[o] = v;
-          if (v > this.boxes[o + 4]) this.boxes[o + 4] = v;
-        }
-      }
-      this.nodes[node * 4] = start;
-      this.nodes[node * 4 + 1] = end;
-      this.nodes[node * 4 + 2] = -1;
-      this.nodes[node * 4 + 3] = -1;
-      if (end - start <= LEAF_SEGMENTS) return node;
-      let widest = 0;
-      let width = -1;
-      for (let i = 0; i < BONE_COUNT * 4; i++) {
-        const o = box + (i >> 2) * 8 + (i & 3);
-        if (this.boxes[o + 4] - this.boxes[o] > width) {
-          width = this.boxes[o + 4] - this.boxes[o];
-          widest = i;
-        }
-      }
-      if (width <= 0) return node; // all the same: one leaf, however many
-      const middle = (start + end) >> 1;
-      for (let p = start; p < end; p++) key[p] = decoded[this.order[p] * BONE_COUNT * 4 + widest];
-      selectNth(this.order, key, start, end, middle);
-      this.nodes[node * 4 + 2] = build(start, middle, level + 1);
-      this.nodes[node * 4 + 3] = build(middle, end, level + 1);
-      return node;
-    };
-    build(0, n, 0);
-    this.nodeCount = nodeCount;
-    this.stackNodes = new Int32Array(depth + 2);
-    this.stackBounds = new Float64Array(depth + 2);
+    const built = buildTree(decoded, this.order, this.nodes, this.boxes);
+    this.nodeCount = built.nodes;
+    this.stackNodes = new Int32Array(built.depth + 2);
+    this.stackBounds = new Float64Array(built.depth + 2);
     this.means = new Float32Array(n * BONE_COUNT * 4);
     for (let p = 0; p < n; p++) this.means.set(decoded.subarray(this.order[p] * BONE_COUNT * 4, (this.order[p] + 1) * BONE_COUNT * 4), p * BONE_COUNT * 4);
     const spread = new Float64Array(BONE_COUNT);
@@ -228,34 +186,157 @@ export class SegmentSearch {
   }
 }
 
+const COMPONENTS = BONE_COUNT * 4;
+
+/**
+ * Builds the k-d tree over the decoded means ([segments × B × 4]): reorders `order` into tree
+ * order and fills `nodes` (first, end, left, right per node) and `boxes` (per node and bone:
+ * min xyzw, max xyzw). Each node splits at the median of the widest side of its cell (the
+ * root's box, narrowed by the splits above it), which needs one pass over the segments per
+ * level for the keys only; the exact boxes are then made bottom-up: a leaf's from its segments,
+ * a parent's as the union of its children's. Allocates only scratch arrays.
+ */
+function buildTree(decoded: Float32Array, order: Int32Array, nodes: Int32Array, boxes: Float32Array): { nodes: number; depth: number } {
+  const n = order.length;
+  const key = new Float32Array(n);
+  // Depth first, at most one sibling waits per level, and halving splits keep the depth within
+  // ⌈log2 n⌉. A pending node's cell (lo, hi per component) lives in slot 2·level + side: its
+  // children (one level deeper) never overwrite a cell that is still waiting.
+  const levels = Math.ceil(Math.log2(n + 2)) + 2;
+  const cells = new Float32Array(levels * 2 * 2 * COMPONENTS);
+  // Pending nodes: index, first, end, level, side.
+  const pending = new Int32Array(5 * (levels + 2));
+  let top = 0;
+  let count = 0;
+  let depth = 0;
+  const push = (first: number, end: number, level: number, side: number): number => {
+    const node = count++;
+    nodes[node * 4] = first;
+    nodes[node * 4 + 1] = end;
+    nodes[node * 4 + 2] = -1;
+    nodes[node * 4 + 3] = -1;
+    pending[top++] = node;
+    pending[top++] = first;
+    pending[top++] = end;
+    pending[top++] = level;
+    pending[top++] = side;
+    return node;
+  };
+  exactBox(decoded, order, 0, n, boxes, 0);
+  for (let i = 0; i < COMPONENTS; i++) {
+    cells[i] = boxes[(i >> 2) * 8 + (i & 3)];
+    cells[COMPONENTS + i] = boxes[(i >> 2) * 8 + 4 + (i & 3)];
+  }
+  push(0, n, 0, 0);
+  while (top > 0) {
+    const side = pending[--top];
+    const level = pending[--top];
+    const end = pending[--top];
+    const first = pending[--top];
+    const node = pending[--top];
+    depth = Math.max(depth, level);
+    const cell = (level * 2 + side) * 2 * COMPONENTS;
+    let widest = 0;
+    let width = -1;
+    for (let i = 0; i < COMPONENTS; i++) {
+      const w = cells[cell + COMPONENTS + i] - cells[cell + i];
+      if (w > width) {
+        width = w;
+        widest = i;
+      }
+    }
+    if (end - first <= LEAF_SEGMENTS || !(width > 0)) {
+      exactBox(decoded, order, first, end, boxes, node);
+      continue;
+    }
+    const middle = (first + end) >> 1;
+    for (let p = first; p < end; p++) key[p] = decoded[order[p] * COMPONENTS + widest];
+    selectNth(order, key, first, end, middle);
+    const split = key[middle];
+    if (cells[cell + widest] === split && cells[cell + COMPONENTS + widest] === split) {
+      exactBox(decoded, order, first, end, boxes, node);
+      continue;
+    }
+    // The children's cells: this one cut at the split (keys before middle are ≤ split, the rest ≥).
+    const leftCell = ((level + 1) * 2) * 2 * COMPONENTS;
+    const rightCell = leftCell + 2 * COMPONENTS;
+    cells.copyWithin(leftCell, cell, cell + 2 * COMPONENTS);
+    cells.copyWithin(rightCell, cell, cell + 2 * COMPONENTS);
+    cells[leftCell + COMPONENTS + widest] = split;
+    cells[rightCell + widest] = split;
+    nodes[node * 4 + 2] = push(first, middle, level + 1, 0);
+    nodes[node * 4 + 3] = push(middle, end, level + 1, 1);
+  }
+  // Exact boxes of the inner nodes, children first (they were made after their parents).
+  for (let node = count - 1; node >= 0; node--) {
+    const left = nodes[node * 4 + 2];
+    if (left < 0) continue;
+    const right = nodes[node * 4 + 3];
+    const o = node * BONE_COUNT * 8;
+    const a = left * BONE_COUNT * 8;
+    const b = right * BONE_COUNT * 8;
+    for (let i = 0; i < BONE_COUNT * 8; i++) {
+      const isMin = (i & 4) === 0;
+      boxes[o + i] = isMin ? Math.min(boxes[a + i], boxes[b + i]) : Math.max(boxes[a + i], boxes[b + i]);
+    }
+  }
+  return { nodes: count, depth };
+}
+
+/** Exact box of the means at order[first, end) into node `node` of boxes. */
+function exactBox(decoded: Float32Array, order: Int32Array, first: number, end: number, boxes: Float32Array, node: number): number {
+  const box = node * BONE_COUNT * 8;
+  for (let i = 0; i < COMPONENTS; i++) {
+    const o = box + (i >> 2) * 8 + (i & 3);
+    boxes[o] = Infinity;
+    boxes[o + 4] = -Infinity;
+  }
+  for (let p = first; p < end; p++) {
+    const m = order[p] * COMPONENTS;
+    for (let b = 0; b < BONE_COUNT; b++) {
+      const o = box + b * 8;
+      for (let c = 0; c < 4; c++) {
+        const v = decoded[m + b * 4 + c];
+        if (v < boxes[o + c]) boxes[o + c] = v;
+        if (v > boxes[o + 4 + c]) boxes[o + 4 + c] = v;
+      }
+    }
+  }
+  return node;
+}
+
 /**
  * Reorders order[start, end) so that the entry at `nth` has the key it would have if sorted by
  * key (ties by segment index, so the tree does not depend on the sort's luck), smaller before
  * and larger after it. Quickselect; keys move with their entries.
  */
 function selectNth(order: Int32Array, key: Float32Array, start: number, end: number, nth: number): void {
-  const less = (a: number, b: number) => key[a] < key[b] || (key[a] === key[b] && order[a] < order[b]);
-  const swap = (a: number, b: number) => {
-    const o = order[a];
-    order[a] = order[b];
-    order[b] = o;
-    const k = key[a];
-    key[a] = key[b];
-    key[b] = k;
-  };
   let lo = start;
   let hi = end - 1;
   while (hi > lo) {
     // Median of three as the pivot, moved to hi.
     const mid = (lo + hi) >> 1;
-    if (less(mid, lo)) swap(mid, lo);
-    if (less(hi, lo)) swap(hi, lo);
-    if (less(mid, hi)) swap(mid, hi);
+    if (before(order, key, mid, lo)) swap(order, key, mid, lo);
+    if (before(order, key, hi, lo)) swap(order, key, hi, lo);
+    if (before(order, key, mid, hi)) swap(order, key, mid, hi);
     let store = lo;
-    for (let i = lo; i < hi; i++) if (less(i, hi)) swap(i, store++);
-    swap(store, hi);
+    for (let i = lo; i < hi; i++) if (before(order, key, i, hi)) swap(order, key, i, store++);
+    swap(order, key, store, hi);
     if (store === nth) return;
     if (store < nth) lo = store + 1;
     else hi = store - 1;
   }
+}
+
+function before(order: Int32Array, key: Float32Array, a: number, b: number): boolean {
+  return key[a] < key[b] || (key[a] === key[b] && order[a] < order[b]);
+}
+
+function swap(order: Int32Array, key: Float32Array, a: number, b: number): void {
+  const o = order[a];
+  order[a] = order[b];
+  order[b] = o;
+  const k = key[a];
+  key[a] = key[b];
+  key[b] = k;
 }
