@@ -46,24 +46,27 @@ export class AvatarSlot {
   /**
    * The first avatar: `url` (from ?avatar=) if given, else the default; when `url` fails, the
    * message says so and the default avatar is loaded instead.
+   *
+   * @param download the download of the first URL tried, when already started (startAvatarDownload).
    */
-  async loadInitial(url: string | null): Promise<void> {
-    if (url !== null && (await this.load(url, url))) return;
-    await this.load(DEFAULT_AVATAR_URL, DEFAULT_AVATAR_URL);
+  async loadInitial(url: string | null, download?: Promise<Response>): Promise<void> {
+    if (url !== null && (await this.load(url, url, download))) return;
+    await this.load(DEFAULT_AVATAR_URL, DEFAULT_AVATAR_URL, url === null ? download : undefined);
   }
 
   /**
    * Loads an avatar and shows it if it works.
    *
    * @param label URL or file name for messages.
+   * @param response the download of `source` (a URL), when already started.
    * @returns true when the new avatar is on screen.
    */
-  async load(source: AvatarSource, label: string): Promise<boolean> {
+  async load(source: AvatarSource, label: string, response?: Promise<Response>): Promise<boolean> {
     const generation = ++this.generation;
     this.info = { ...this.info, status: 'loading', source: this.avatar === null ? label : this.info.source };
     let avatar: Avatar;
     try {
-      avatar = await loadAvatar(source, { fileName: typeof source === 'string' ? undefined : label });
+      avatar = await loadAvatar(source, { fileName: typeof source === 'string' ? undefined : label, response });
     } catch (error) {
       if (generation !== this.generation) return false;
       const code = error instanceof AvatarError ? error.code : 'LOAD_FAILED';
@@ -92,6 +95,26 @@ export class AvatarSlot {
     this.avatar?.dispose();
     this.avatar = null;
   }
+}
+
+/**
+ * Starts downloading the first avatar (`?avatar=` or the default) at page start, before the
+ * scene exists, for AvatarSlot.loadInitial. A failure surfaces there, with the usual message;
+ * null when `url` is not a URL at all (loadInitial reports that too).
+ */
+export function startAvatarDownload(url: string, pageUrl: string, signal: AbortSignal): Promise<Response> | null {
+  let resolved: URL;
+  try {
+    resolved = new URL(url, pageUrl);
+  } catch {
+    // Not a URL: loadAvatar gives the message when it tries the same string.
+    return null;
+  }
+  const response = fetch(resolved, { signal });
+  // Rejections are handled where the response is awaited (loadAvatar); this only keeps the
+  // browser from reporting one as unhandled while the scene is still being made.
+  response.catch(() => undefined);
+  return response;
 }
 
 function shortName(label: string): string {

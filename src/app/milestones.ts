@@ -3,7 +3,7 @@
  * and the browser's performance panel can show where the time to the first posed frame goes.
  * Each name is marked once per page.
  */
-export type Milestone = 'scene-ready' | 'avatar-ready' | 'database-loaded' | 'worker-ready' | 'socket-hello' | 'first-frame' | 'first-pose' | 'first-posed-frame';
+export type Milestone = 'scene-ready' | 'avatar-ready' | 'worker-ready' | 'socket-hello' | 'first-frame' | 'first-pose' | 'first-posed-frame';
 
 const marked = new Set<Milestone>();
 

@@ -51,6 +51,9 @@ export class SynthesisWorkerClient {
   /** Ids of the frames the worker has and has not answered yet (at most MAX_FRAMES_IN_FLIGHT). */
   private readonly inFlight: number[] = [];
   private pending: FrameMessage | null = null;
+  /** True once the worker has answered anything (it runs and has our messages). */
+  private answeredOnce = false;
+  private readonly onFirstAnswer: (() => void)[] = [];
   /** Frames replaced by a newer one before the worker could take them. */
   droppedFrames = 0;
 
@@ -74,9 +77,14 @@ export class SynthesisWorkerClient {
     return this.ready;
   }
 
-  /** Sends the segment database (the buffer is transferred: unusable here afterwards). */
-  init(database: ArrayBuffer, config: Partial<SynthesisConfig> = {}): void {
-    this.post({ type: 'init', id: this.nextId++, database, config }, [database]);
+  /**
+   * Sends the segment database, or its absolute URL for the worker to download itself (then
+   * neither the download nor the parse waits for this thread). A buffer is transferred:
+   * unusable here afterwards.
+   */
+  init(database: ArrayBuffer | string, config: Partial<SynthesisConfig> = {}): void {
+    if (typeof database === 'string') this.post({ type: 'init', id: this.nextId++, databaseUrl: database, config }, []);
+    else this.post({ type: 'init', id: this.nextId++, database, config }, [database]);
   }
 
   /**
@@ -97,6 +105,23 @@ export class SynthesisWorkerClient {
     }
     this.inFlight.push(message.id);
     this.post(message, []);
+  }
+
+  /**
+   * Resolves once the worker has answered anything (`loading` comes right after it received
+   * an init with a URL), or after `timeoutMs`; never rejects. In Chromium a new worker starts,
+   * and gets the messages posted before it started, only through tasks on this thread, so a
+   * page that is about to hold this thread for long (creating the scene) waits for this first.
+   */
+  whenStarted(timeoutMs: number): Promise<void> {
+    if (this.answeredOnce || this.disposed) return Promise.resolve();
+    return new Promise((resolve) => {
+      const timer = setTimeout(resolve, timeoutMs);
+      this.onFirstAnswer.push(() => {
+        clearTimeout(timer);
+        resolve();
+      });
+    });
   }
 
   /** Changes privacy / K / half-life in the worker. */
@@ -136,7 +161,13 @@ export class SynthesisWorkerClient {
       this.fail({ code: 'BAD_MESSAGE', message: 'The synthesis worker sent a message without a type. Reload the page.', fatal: false });
       return;
     }
+    if (!this.answeredOnce) {
+      this.answeredOnce = true;
+      for (const callback of this.onFirstAnswer.splice(0)) callback();
+    }
     switch (reply.type) {
+      case 'loading':
+        break;
       case 'ready':
         this.ready = true;
         this.events.onReady?.(reply);
@@ -150,8 +181,8 @@ export class SynthesisWorkerClient {
       case 'error': {
         // A frame's error frees its slot like a pose does.
         this.answered(reply.id);
-        const fatal = reply.code === 'BAD_DATABASE';
-        const advice = fatal ? ' The segment database (segments.bin) is damaged or from another version: rebuild it with npm run build:segments, or reinstall.' : '';
+        const fatal = reply.code === 'BAD_DATABASE' || reply.code === 'DATABASE_UNAVAILABLE';
+        const advice = reply.code === 'BAD_DATABASE' ? ' The segment database (segments.bin) is damaged or from another version: rebuild it with npm run build:segments, or reinstall.' : '';
         this.fail({ code: reply.code, message: `Synthesis: ${reply.message}.${advice}`, fatal });
         this.flushPending();
         break;

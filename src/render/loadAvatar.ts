@@ -18,6 +18,11 @@ export interface LoadAvatarOptions {
   fileName?: string;
   /** Cancels a URL download. */
   signal?: AbortSignal;
+  /**
+   * The download of `source` (a URL), already started with fetch (the page starts it before
+   * the scene exists); used instead of a new fetch.
+   */
+  response?: Promise<Response>;
 }
 
 /** A loaded avatar, bound to the canonical skeleton. */
@@ -84,7 +89,7 @@ async function readSource(source: AvatarSource, options: LoadAvatarOptions): Pro
   }
   let response: Response;
   try {
-    response = await fetch(url, { signal: options.signal });
+    response = await (options.response ?? fetch(url, { signal: options.signal }));
   } catch (error) {
     throw new AvatarError('LOAD_FAILED', `Could not download the avatar from ${url.href}: ${errorMessage(error)}. Check the address and your connection.`, { cause: error });
   }

@@ -6,11 +6,13 @@ import type { RecordedUser } from '../recording/recordingTypes';
  * Big buffers travel in transfer lists; errors always come back as `{type: 'error'}`.
  *
  * Main → worker:
- *   init     the segment database (ArrayBuffer, transferred once) and the initial config
+ *   init     the segment database (an ArrayBuffer transferred once, or the URL the worker
+ *            downloads it from itself) and the initial config
  *   frame    one sensor frame (the first user of a recording/wire frame)
  *   config   privacy / K / half-life changes
  *   dispose  release everything; the worker answers 'disposed' and can then be terminated
  * Worker → main:
+ *   loading  an init with databaseUrl was received and the download has started
  *   ready    the database was read; its size
  *   pose     the synthesized canonical pose for one frame
  *   error    something failed; `code` is stable (see WorkerErrorCode), `message` says what and what to do
@@ -32,10 +34,17 @@ export interface SynthesisConfig {
  */
 export const DEFAULT_SYNTHESIS_CONFIG: Readonly<SynthesisConfig> = Object.freeze({ privacy: false, k: 10, halfLife: 0.15 });
 
+/**
+ * Exactly one of `database` and `databaseUrl`. With the URL the worker downloads the database
+ * itself, so the download and the parse never wait for a busy main thread (creating the scene
+ * holds it for seconds with a software renderer).
+ */
 export interface InitMessage {
   type: 'init';
   id: number;
-  database: ArrayBuffer;
+  database?: ArrayBuffer;
+  /** Absolute URL of segments.bin. */
+  databaseUrl?: string;
   config?: Partial<SynthesisConfig>;
 }
 
@@ -64,6 +73,11 @@ export interface DisposeMessage {
 }
 
 export type WorkerRequest = InitMessage | FrameMessage | ConfigMessage | DisposeMessage;
+
+export interface LoadingMessage {
+  type: 'loading';
+  id: number;
+}
 
 export interface ReadyMessage {
   type: 'ready';
@@ -99,7 +113,12 @@ export interface PoseMessage {
   workerMs: number;
 }
 
-export type WorkerErrorCode = 'NOT_READY' | 'BAD_MESSAGE' | 'BAD_DATABASE' | 'BAD_FRAME' | 'INTERNAL';
+/**
+ * NOT_READY: frame or config before the database is read. BAD_DATABASE: the database is
+ * corrupt or not a database. DATABASE_UNAVAILABLE: its download failed. BAD_MESSAGE, BAD_FRAME:
+ * a malformed request. INTERNAL: a bug.
+ */
+export type WorkerErrorCode = 'NOT_READY' | 'BAD_MESSAGE' | 'BAD_DATABASE' | 'DATABASE_UNAVAILABLE' | 'BAD_FRAME' | 'INTERNAL';
 
 export interface ErrorMessage {
   type: 'error';
@@ -113,4 +132,4 @@ export interface DisposedMessage {
   id: number;
 }
 
-export type WorkerReply = ReadyMessage | PoseMessage | ErrorMessage | DisposedMessage;
+export type WorkerReply = LoadingMessage | ReadyMessage | PoseMessage | ErrorMessage | DisposedMessage;

@@ -4,27 +4,37 @@ import { SynthesisPipeline } from '../synthesis/SynthesisPipeline';
 import { createSensorFrame, sensorFrameFromUser } from '../synthesis/sensorFrame';
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
+import { DatabaseDownloadError, downloadSegmentDatabase } from './downloadSegmentDatabase';
 import type { PoseMessage, SynthesisConfig, WorkerErrorCode, WorkerReply, WorkerRequest } from './messages';
 
 /** Posts a reply with an optional transfer list (the worker's postMessage, or a test's). */
 export type PostReply = (reply: WorkerReply, transfer?: Transferable[]) => void;
 
+/** Downloads segments.bin for an init with `databaseUrl` (downloadSegmentDatabase, or a test's). */
+export type DownloadDatabase = (url: string) => Promise<ArrayBuffer>;
+
 const CONFIG_KEYS: readonly (keyof SynthesisConfig)[] = ['privacy', 'k', 'halfLife'];
 
 /**
  * The synthesis worker's message loop, without the worker: it owns the database and the
- * pipeline (reliability + synthesis) and answers every request with `ready`, `pose`,
+ * pipeline (reliability + synthesis) and answers every request with `loading`, `ready`, `pose`,
  * `disposed` or `error` (stable code, message saying what and what to do). Nothing is
  * swallowed: a frame that fails gives an error reply and the worker keeps serving.
  * Unknown message types are answered with BAD_MESSAGE (and logged, as DRACOLoader does).
+ * An init with `databaseUrl` downloads the database first and answers when it is read; a
+ * later init or a dispose makes the answer to an earlier download moot (it is dropped).
  */
 export class SynthesisWorkerHandler {
   private pipeline: SynthesisPipeline | null = null;
   private readonly frame = createSensorFrame();
   private readonly post: PostReply;
+  private readonly download: DownloadDatabase;
+  /** Counts init and dispose requests, so a download that finishes late knows it is stale. */
+  private generation = 0;
 
-  constructor(post: PostReply) {
+  constructor(post: PostReply, download: DownloadDatabase = downloadSegmentDatabase) {
     this.post = post;
+    this.download = download;
   }
 
   handle(message: unknown): void {
@@ -37,7 +47,9 @@ export class SynthesisWorkerHandler {
     try {
       switch (request.type) {
         case 'init':
-          this.init(id, request.database, request.config);
+          this.generation++;
+          if (request.databaseUrl !== undefined && request.database === undefined) this.initFromUrl(id, request.databaseUrl, request.config);
+          else this.init(id, request.database, request.config);
           break;
         case 'frame':
           this.processFrame(request);
@@ -46,6 +58,7 @@ export class SynthesisWorkerHandler {
           this.configure(id, request.config);
           break;
         case 'dispose':
+          this.generation++;
           this.pipeline = null;
           this.post({ type: 'disposed', id });
           break;
@@ -54,14 +67,29 @@ export class SynthesisWorkerHandler {
           this.error(id, 'BAD_MESSAGE', `unknown message type ${JSON.stringify((request as { type: string }).type)}; expected init, frame, config or dispose`);
       }
     } catch (error) {
-      const known = error instanceof SegmentDatabaseError || error instanceof RangeError;
-      this.error(id, error instanceof SegmentDatabaseError ? 'BAD_DATABASE' : known ? 'BAD_MESSAGE' : 'INTERNAL', (error as Error).message);
+      this.fail(id, error);
     }
+  }
+
+  private initFromUrl(id: number, url: unknown, config: Partial<SynthesisConfig> | undefined): void {
+    if (typeof url !== 'string') {
+      this.error(id, 'BAD_MESSAGE', 'init.databaseUrl must be the URL of segments.bin as a string');
+      return;
+    }
+    const generation = this.generation;
+    this.post({ type: 'loading', id });
+    this.download(url)
+      .then((database) => {
+        if (generation === this.generation) this.init(id, database, config);
+      })
+      .catch((error: unknown) => {
+        if (generation === this.generation) this.fail(id, error);
+      });
   }
 
   private init(id: number, database: unknown, config: Partial<SynthesisConfig> | undefined): void {
     if (!(database instanceof ArrayBuffer)) {
-      this.error(id, 'BAD_DATABASE', 'init needs the segment database as an ArrayBuffer (fetch public/segments.bin and transfer it)');
+      this.error(id, 'BAD_DATABASE', 'init needs the segment database: an ArrayBuffer (public/segments.bin, transferred) or databaseUrl');
       return;
     }
     const segments = readSegmentDatabase(database);
@@ -154,6 +182,15 @@ export class SynthesisWorkerHandler {
       workerMs: performance.now() - started,
     };
     this.post(reply, [reply.rootPosition.buffer, reply.rotations.buffer, reply.boneSource.buffer, reply.sensorPositions.buffer, reply.jointReliable.buffer]);
+  }
+
+  /** Answers a request that threw: the error's stable code where it has one, else INTERNAL. */
+  private fail(id: number, error: unknown): void {
+    const message = error instanceof Error ? error.message : String(error);
+    if (error instanceof SegmentDatabaseError) this.error(id, 'BAD_DATABASE', message);
+    else if (error instanceof DatabaseDownloadError) this.error(id, error.code, message);
+    else if (error instanceof RangeError) this.error(id, 'BAD_MESSAGE', message);
+    else this.error(id, 'INTERNAL', message);
   }
 
   private error(id: number, code: WorkerErrorCode, message: string): void {

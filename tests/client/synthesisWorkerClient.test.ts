@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { MAX_FRAMES_IN_FLIGHT, SynthesisWorkerClient, type WorkerFailure, type WorkerLike } from '../../src/client/synthesisWorkerClient';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 import type { PoseMessage, WorkerReply, WorkerRequest } from '../../src/worker/messages';
@@ -62,6 +62,42 @@ describe('SynthesisWorkerClient', () => {
     expect(worker.posted[0].transfer).toEqual([database]);
   });
 
+  it('must send a database URL with init, for the worker to download, without a transfer', () => {
+    const { worker, client } = setup();
+    client.init('http://127.0.0.1:8080/segments.bin', { privacy: false });
+    expect(worker.posted[0].message).toEqual({ type: 'init', id: 1, databaseUrl: 'http://127.0.0.1:8080/segments.bin', config: { privacy: false } });
+    expect(worker.posted[0].transfer).toEqual([]);
+  });
+
+  it('must tell when the worker has answered at all, or give up after the timeout', async () => {
+    vi.useFakeTimers();
+    try {
+      const { worker, client } = setup();
+      let started = false;
+      void client.whenStarted(500).then(() => (started = true));
+      await vi.advanceTimersByTimeAsync(100);
+      expect(started).toBe(false);
+      worker.reply({ type: 'loading', id: 1 });
+      await vi.advanceTimersByTimeAsync(0);
+      expect(started).toBe(true);
+      // Already answered: at once.
+      let again = false;
+      void client.whenStarted(500).then(() => (again = true));
+      await vi.advanceTimersByTimeAsync(0);
+      expect(again).toBe(true);
+
+      const silent = setup();
+      let timedOut = false;
+      void silent.client.whenStarted(500).then(() => (timedOut = true));
+      await vi.advanceTimersByTimeAsync(499);
+      expect(timedOut).toBe(false);
+      await vi.advanceTimersByTimeAsync(1);
+      expect(timedOut).toBe(true);
+    } finally {
+      vi.useRealTimers();
+    }
+  });
+
   it('must hold frames until ready and then send only the newest', () => {
     const { worker, client, ready } = setup();
     client.init(new ArrayBuffer(8));
@@ -102,6 +138,9 @@ describe('SynthesisWorkerClient', () => {
     const { worker, client, failures } = setup();
     worker.reply({ type: 'error', id: 1, code: 'BAD_DATABASE', message: 'bad magic' });
     expect(failures[0]).toMatchObject({ code: 'BAD_DATABASE', fatal: true, message: expect.stringMatching(/npm run build:segments/) });
+    worker.reply({ type: 'error', id: 1, code: 'DATABASE_UNAVAILABLE', message: 'could not download the motion database http://x/segments.bin: HTTP 404' });
+    expect(failures[1]).toMatchObject({ code: 'DATABASE_UNAVAILABLE', fatal: true, message: expect.stringContaining('HTTP 404') });
+    failures.splice(1, 1);
     let prevented = false;
     worker.onerror?.({ message: 'ReferenceError: x is not defined', filename: 'synthesis.worker.js', lineno: 12, preventDefault: () => (prevented = true) } as unknown as ErrorEvent);
     expect(prevented).toBe(true);

@@ -6,6 +6,7 @@ import type { WorkerReply } from '../../src/worker/messages';
 import { parseRecordingText } from '../../src/recording/parseRecordingLine';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
+import { DatabaseDownloadError } from '../../src/worker/downloadSegmentDatabase';
 
 const databaseFile = fileURLToPath(new URL('../../public/segments.bin', import.meta.url));
 const recording = parseRecordingText(readFileSync(fileURLToPath(new URL('../fixtures/eval-mixed.skel.jsonl', import.meta.url)), 'utf8'));
@@ -15,11 +16,29 @@ function databaseBuffer(): ArrayBuffer {
   return bytes.buffer.slice(bytes.byteOffset, bytes.byteOffset + bytes.byteLength) as ArrayBuffer;
 }
 
-function harness() {
+function harness(download?: (url: string) => Promise<ArrayBuffer>) {
   const replies: { reply: WorkerReply; transfer?: Transferable[] }[] = [];
-  const handler = new SynthesisWorkerHandler((reply, transfer) => replies.push({ reply, transfer }));
+  const handler = new SynthesisWorkerHandler((reply, transfer) => replies.push({ reply, transfer }), download);
   return { handler, replies, last: () => replies[replies.length - 1].reply };
 }
+
+/** A download that the test finishes by hand. */
+function manualDownload() {
+  const urls: string[] = [];
+  let finish: ((database: ArrayBuffer) => void) | null = null;
+  let fail: ((error: Error) => void) | null = null;
+  const download = (url: string): Promise<ArrayBuffer> => {
+    urls.push(url);
+    return new Promise((resolve, reject) => {
+      finish = resolve;
+      fail = reject;
+    });
+  };
+  return { download, urls, finish: (database: ArrayBuffer) => finish!(database), fail: (error: Error) => fail!(error) };
+}
+
+/** Lets the download's promise reactions run. */
+const settle = (): Promise<void> => new Promise((resolve) => setTimeout(resolve, 0));
 
 function frameMessage(id: number, index = 0) {
   const frame = recording.frames[index];
@@ -52,6 +71,55 @@ describe('SynthesisWorkerHandler', () => {
       { type: 'error', id: 1, code: 'BAD_DATABASE' },
       { type: 'error', id: 2, code: 'BAD_DATABASE', message: expect.stringContaining('HOTENSEG') },
     ]);
+  });
+
+  it('must download the database itself for an init with databaseUrl: loading at once, ready once read', async () => {
+    const network = manualDownload();
+    const { handler, replies } = harness(network.download);
+    handler.handle({ type: 'init', id: 1, databaseUrl: 'http://127.0.0.1:8080/segments.bin', config: { privacy: true } });
+    expect(network.urls).toEqual(['http://127.0.0.1:8080/segments.bin']);
+    expect(replies.map((r) => r.reply)).toEqual([{ type: 'loading', id: 1 }]);
+    handler.handle(frameMessage(2));
+    expect(replies[1].reply).toMatchObject({ type: 'error', id: 2, code: 'NOT_READY' });
+    network.finish(databaseBuffer());
+    await settle();
+    expect(replies[2].reply).toMatchObject({ type: 'ready', id: 1, frames: readSegmentDatabase(databaseBuffer()).frames });
+    handler.handle(frameMessage(3));
+    expect(replies[3].reply).toMatchObject({ type: 'pose', id: 3 });
+  });
+
+  it('must answer a failed download with DATABASE_UNAVAILABLE and a corrupt one with BAD_DATABASE', async () => {
+    const failing = manualDownload();
+    const first = harness(failing.download);
+    first.handler.handle({ type: 'init', id: 1, databaseUrl: 'http://x/segments.bin' });
+    failing.fail(new DatabaseDownloadError('could not download the motion database http://x/segments.bin: HTTP 404'));
+    await settle();
+    expect(first.last()).toMatchObject({ type: 'error', id: 1, code: 'DATABASE_UNAVAILABLE', message: expect.stringContaining('HTTP 404') });
+
+    const corrupt = manualDownload();
+    const second = harness(corrupt.download);
+    second.handler.handle({ type: 'init', id: 1, databaseUrl: 'http://x/segments.bin' });
+    corrupt.finish(new ArrayBuffer(8));
+    await settle();
+    expect(second.last()).toMatchObject({ type: 'error', id: 1, code: 'BAD_DATABASE' });
+  });
+
+  it('must drop a download that finishes after a dispose', async () => {
+    const network = manualDownload();
+    const { handler, replies } = harness(network.download);
+    handler.handle({ type: 'init', id: 1, databaseUrl: 'http://x/segments.bin' });
+    handler.handle({ type: 'dispose', id: 2 });
+    network.finish(databaseBuffer());
+    await settle();
+    expect(replies.map((r) => r.reply.type)).toEqual(['loading', 'disposed']);
+    handler.handle(frameMessage(3));
+    expect(replies[2].reply).toMatchObject({ type: 'error', id: 3, code: 'NOT_READY' });
+  });
+
+  it('must refuse a databaseUrl that is not a string with BAD_MESSAGE', () => {
+    const { handler, last } = harness(() => Promise.reject(new Error('must not be called')));
+    handler.handle({ type: 'init', id: 1, databaseUrl: 42 });
+    expect(last()).toMatchObject({ type: 'error', id: 1, code: 'BAD_MESSAGE' });
   });
 
   it('must refuse frames and config before init with NOT_READY', () => {
