@@ -1,4 +1,6 @@
-import { Color, Group, Mesh, MeshStandardMaterial, PlaneGeometry, ShadowMaterial } from 'three';
+import { Color, Group, Mesh, MeshLambertMaterial, PlaneGeometry, ShadowMaterial, Vector3 } from 'three';
+import { flatSurfaceColor } from './flatSurfaceColor';
+import { SCENE_LIGHTING, type SceneLighting } from './sceneLighting';
 
 /**
  * Backgrounds behind the avatar, chosen with `?bg=` in the page URL:
@@ -7,6 +9,9 @@ import { Color, Group, Mesh, MeshStandardMaterial, PlaneGeometry, ShadowMaterial
  * - green: solid chroma-key green #00b140, no floor and no shadow, for keying.
  * - #rrggbb: a solid colour with a soft shadow on an invisible floor.
  * - room: a simple room (floor and back wall in soft colours) with the shadow on the floor.
+ *   The back wall is the clear colour: its lit, tone-mapped colour computed once
+ *   (flatSurfaceColor), since a flat wall under these lights is one colour and the avatar's
+ *   shadow never reaches it. Drawing it would cost a full-screen pass every frame.
  *
  * In a URL '#' starts the fragment, so a colour is written `?bg=%23336699`; `?bg=336699`
  * (without '#') is accepted too.
@@ -57,16 +62,23 @@ export interface Backdrop {
 
 /** Room colours, sRGB: a warm light floor and a paler wall. */
 const ROOM_FLOOR = '#cdc6bd';
-const ROOM_WALL = '#e4e6e8';
+export const ROOM_WALL = '#e4e6e8';
+/** How much the wall glows by itself, so it reads lighter than the floor. */
+export const ROOM_WALL_GLOW = 0.25;
 const ROOM_WALL_DISTANCE = 2.6; // metres behind the avatar
 const ROOM_SIZE = 14; // metres, big enough that the edges never show
+const WALL_NORMAL = new Vector3(0, 0, 1);
 
-/** Builds the objects and clear settings of a background. Allocates; call on change only. */
-export function createBackdrop(spec: BackgroundSpec): Backdrop {
+/**
+ * Builds the objects and clear settings of a background. Allocates; call on change only.
+ *
+ * @param lighting the scene's lights, which give the room's wall its colour.
+ */
+export function createBackdrop(spec: BackgroundSpec, lighting: SceneLighting = SCENE_LIGHTING): Backdrop {
   const objects = new Group();
   objects.name = `background:${spec.kind}`;
   const disposables: Array<{ dispose(): void }> = [];
-  const plane = (width: number, height: number, material: MeshStandardMaterial | ShadowMaterial): Mesh => {
+  const plane = (width: number, height: number, material: MeshLambertMaterial | ShadowMaterial): Mesh => {
     const geometry = new PlaneGeometry(width, height);
     disposables.push(geometry, material);
     const mesh = new Mesh(geometry, material);
@@ -92,11 +104,11 @@ export function createBackdrop(spec: BackgroundSpec): Backdrop {
       break;
     }
     case 'room': {
-      clearColor = new Color(ROOM_WALL);
-      const floor = plane(ROOM_SIZE, ROOM_SIZE, new MeshStandardMaterial({ color: ROOM_FLOOR, roughness: 0.95 }));
+      clearColor = flatSurfaceColor(ROOM_WALL, WALL_NORMAL, lighting, ROOM_WALL, ROOM_WALL_GLOW);
+      // The floor ends at the wall: beyond it the clear colour is the wall.
+      const floor = plane(ROOM_SIZE, ROOM_SIZE, new MeshLambertMaterial({ color: ROOM_FLOOR }));
       floor.rotation.x = -Math.PI / 2;
-      const wall = plane(ROOM_SIZE, 6, new MeshStandardMaterial({ color: ROOM_WALL, roughness: 1, emissive: ROOM_WALL, emissiveIntensity: 0.25 }));
-      wall.position.set(0, 3, -ROOM_WALL_DISTANCE);
+      floor.position.z = ROOM_SIZE / 2 - ROOM_WALL_DISTANCE;
       shadows = true;
       break;
     }

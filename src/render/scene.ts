@@ -1,17 +1,7 @@
-import {
-  DirectionalLight,
-  Group,
-  HemisphereLight,
-  NeutralToneMapping,
-  type Object3D,
-  PCFShadowMap,
-  PerspectiveCamera,
-  Scene,
-  SRGBColorSpace,
-  WebGLRenderer,
-} from 'three';
+import { Group, NeutralToneMapping, type Object3D, PCFShadowMap, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer } from 'three';
 import { type Backdrop, type BackgroundSpec, createBackdrop, DEFAULT_BACKGROUND } from './backgrounds';
 import { type Framing, frameCamera, HEIGHT_PER_HIPS_HEIGHT } from './cameraFraming';
+import { buildLights, SCENE_LIGHTING } from './sceneLighting';
 
 /** What the scene needs of an avatar (an Avatar from loadAvatar.ts fits). */
 export interface SceneAvatar {
@@ -55,11 +45,7 @@ export interface AvatarScene {
 const FIELD_OF_VIEW = 30; // degrees, vertical: little perspective distortion on a body
 const DEFAULT_AVATAR_HEIGHT = 1.76; // metres, framing before an avatar is set
 
-/**
- * Creates the scene. Lighting: a warm hemisphere for soft ambient light, a key light high in
- * front (the only shadow caster, so the shadow falls near the feet) and a cool rim light from
- * behind that separates the figure from the background.
- */
+/** Creates the scene: renderer, lights (sceneLighting.ts), camera, background. */
 export function createScene(options: SceneOptions = {}): AvatarScene {
   const renderer = new WebGLRenderer({
     canvas: options.canvas,
@@ -80,30 +66,21 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
   // frame far past 1.5 s. A brighter hemisphere and a soft front fill give the highlights instead.
   const camera = new PerspectiveCamera(FIELD_OF_VIEW, 4 / 3, 0.05, 50);
 
-  scene.add(new HemisphereLight('#f6f4f0', '#8a837c', 1.25));
-  const fill = new DirectionalLight('#fff6ea', 0.55);
-  fill.position.set(1.2, 1.6, 3.0);
-  fill.target.position.set(0, 1.0, 0);
-  scene.add(fill, fill.target);
-  const key = new DirectionalLight('#fffaf2', 2.6);
-  key.position.set(-1.0, 4.5, 1.8);
-  key.target.position.set(0, 0.9, 0);
-  key.castShadow = true;
-  key.shadow.mapSize.set(2048, 2048);
-  key.shadow.camera.left = -1.6;
-  key.shadow.camera.right = 1.6;
-  key.shadow.camera.top = 2.2;
-  key.shadow.camera.bottom = -1.2;
-  key.shadow.camera.near = 0.5;
-  key.shadow.camera.far = 10;
-  key.shadow.bias = -0.0005;
-  key.shadow.normalBias = 0.02;
-  key.shadow.radius = 6;
-  scene.add(key, key.target);
-  const rim = new DirectionalLight('#dfe8ff', 1.6);
-  rim.position.set(1.8, 2.4, -2.8);
-  rim.target.position.set(0, 1.0, 0);
-  scene.add(rim, rim.target);
+  const lights = buildLights(SCENE_LIGHTING);
+  scene.add(...lights.objects);
+  const key = lights.shadowCaster;
+  if (key !== null) {
+    key.shadow.mapSize.set(2048, 2048);
+    key.shadow.camera.left = -1.6;
+    key.shadow.camera.right = 1.6;
+    key.shadow.camera.top = 2.2;
+    key.shadow.camera.bottom = -1.2;
+    key.shadow.camera.near = 0.5;
+    key.shadow.camera.far = 10;
+    key.shadow.bias = -0.0005;
+    key.shadow.normalBias = 0.02;
+    key.shadow.radius = 6;
+  }
 
   // The avatar lives under a root that mirrors it (scale x −1; three flips the face winding).
   const avatarRoot = new Group();
@@ -140,10 +117,10 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
     },
     setBackground(background) {
       backdrop?.dispose();
-      backdrop = createBackdrop(background);
+      backdrop = createBackdrop(background, SCENE_LIGHTING);
       scene.add(backdrop.objects);
       renderer.setClearColor(backdrop.clearColor, backdrop.clearAlpha);
-      key.castShadow = backdrop.shadows;
+      if (key !== null) key.castShadow = backdrop.shadows;
     },
     setFraming(next) {
       framing = next;
@@ -166,9 +143,7 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
       current = null;
       backdrop?.dispose();
       backdrop = null;
-      key.dispose();
-      rim.dispose();
-      fill.dispose();
+      for (const light of lights.directional) light.dispose();
       renderer.dispose();
     },
   };

@@ -1,5 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { CHROMA_GREEN, createBackdrop, DEFAULT_BACKGROUND, parseBackground } from '../../src/render/backgrounds';
+import { Vector3 } from 'three';
+import { CHROMA_GREEN, createBackdrop, DEFAULT_BACKGROUND, parseBackground, ROOM_WALL, ROOM_WALL_GLOW } from '../../src/render/backgrounds';
+import { flatSurfaceColor } from '../../src/render/flatSurfaceColor';
+import { SCENE_LIGHTING } from '../../src/render/sceneLighting';
 
 describe('parseBackground', () => {
   it('must default to the room without a warning when bg is absent or empty', () => {
@@ -43,14 +46,17 @@ describe('createBackdrop', () => {
     expect(backdrop.shadows).toBe(false);
   });
 
-  it('must give a solid colour a shadow catcher and the room a floor and a wall', () => {
+  it('must give a solid colour a shadow catcher, and the room a floor and its lit wall colour as the clear colour', () => {
     const color = createBackdrop({ kind: 'color', color: '#336699' });
     expect(`#${color.clearColor.getHexString()}`).toBe('#336699');
     expect(color.objects.children).toHaveLength(1);
     expect(color.shadows).toBe(true);
     const room = createBackdrop({ kind: 'room' });
-    expect(room.objects.children).toHaveLength(2);
+    expect(room.objects.children).toHaveLength(1);
     expect(room.shadows).toBe(true);
+    expect(room.clearColor.equals(flatSurfaceColor(ROOM_WALL, new Vector3(0, 0, 1), SCENE_LIGHTING, ROOM_WALL, ROOM_WALL_GLOW))).toBe(true);
+    // Lit, the wall is darker than its albedo but stays light.
+    expect(room.clearColor.getStyle()).toMatch(/^rgb\(2[0-2]\d,2[0-2]\d,2[0-2]\d\)$/);
     room.dispose();
     expect(room.objects.parent).toBeNull();
   });

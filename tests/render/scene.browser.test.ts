@@ -96,6 +96,13 @@ describe('createScene (chromium)', () => {
     expect(floor.slice(0, 3)).not.toEqual(wall.slice(0, 3));
   });
 
+  it('must clear the room to the colour three.js draws its wall in (the wall is not drawn)', async () => {
+    await render({ background: { kind: 'room' } });
+    const { drawn, cleared } = await page.evaluate(() => (window as unknown as { renderWallReference(): Promise<{ drawn: number[]; cleared: number[] }> }).renderWallReference());
+    for (let c = 0; c < 3; c++) expect(Math.abs(drawn[c] - cleared[c])).toBeLessThanOrEqual(1);
+    expect(cleared[3]).toBe(255);
+  });
+
   it('must show the raised left arm on the other side of the image when mirrored', async () => {
     // Left arm straight up, right arm down. Facing the camera, the avatar's left is image right.
     const rotations: SceneRequest['rotations'] = { leftUpperArm: [0, 0, 1, 90], rightUpperArm: [0, 0, 1, 80] };
