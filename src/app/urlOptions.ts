@@ -1,5 +1,6 @@
 import { type BackgroundSpec, parseBackground } from '../render/backgrounds';
 import type { Framing } from '../render/cameraFraming';
+import { parseQuality, type QualityRequest } from '../render/renderQuality';
 import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';
 
 /**
@@ -14,6 +15,7 @@ import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';
  *   privacy=1                  start in privacy mode
  *   avatar=URL                 avatar file (.vrm, .glb, .gltf); default avatar.glb
  *   overlay=1, stats=1         start with the skeleton overlay / stats panel shown
+ *   quality=auto|high|low      render quality tier (src/render/renderQuality.ts)
  *
  * A bad value never stops the page: the default is used and a warning says what is accepted.
  */
@@ -30,6 +32,7 @@ export interface AppOptions {
   readonly avatar: string | null;
   readonly overlay: boolean;
   readonly stats: boolean;
+  readonly quality: QualityRequest;
   /** One sentence per ignored value, for the message area. */
   readonly warnings: readonly string[];
 }
@@ -99,6 +102,8 @@ export function parseAppOptions(search: string): AppOptions {
   const warnings: string[] = [];
   const background = parseBackground(params);
   if (background.warning !== null) warnings.push(background.warning);
+  const quality = parseQuality(params);
+  if (quality.warning !== null) warnings.push(quality.warning);
   return {
     server: readServer(params, warnings),
     room: readRoom(params, warnings),
@@ -110,6 +115,7 @@ export function parseAppOptions(search: string): AppOptions {
     avatar: readAvatar(params),
     overlay: readFlag(params, 'overlay', false, warnings),
     stats: readFlag(params, 'stats', false, warnings),
+    quality: quality.quality,
     warnings,
   };
 }

@@ -1,6 +1,7 @@
 import { Group, NeutralToneMapping, type Object3D, PCFShadowMap, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer } from 'three';
 import { type Backdrop, type BackgroundSpec, createBackdrop, DEFAULT_BACKGROUND } from './backgrounds';
 import { type Framing, frameCamera, HEIGHT_PER_HIPS_HEIGHT } from './cameraFraming';
+import { createQualityContext, QUALITY_SETTINGS, type QualityRequest, type RenderQuality } from './renderQuality';
 import { buildLights, SCENE_LIGHTING } from './sceneLighting';
 
 /** What the scene needs of an avatar (an Avatar from loadAvatar.ts fits). */
@@ -22,6 +23,8 @@ export interface SceneOptions {
   height?: number;
   /** Device pixel ratio; window.devicePixelRatio (capped at 2) when absent. */
   pixelRatio?: number;
+  /** Render quality tier (renderQuality.ts); auto when absent. */
+  quality?: QualityRequest;
 }
 
 /** The app's three.js scene: renderer, lights, camera presets, background and one avatar. */
@@ -29,7 +32,11 @@ export interface AvatarScene {
   readonly renderer: WebGLRenderer;
   readonly scene: Scene;
   readonly camera: PerspectiveCamera;
+  /** The canvas drawn into: options.canvas, or the one that replaced it (renderQuality.ts). */
   readonly canvas: HTMLCanvasElement;
+  /** The tier in use, and the renderer's name it was chosen by. */
+  readonly quality: RenderQuality;
+  readonly rendererName: string;
   /** Shows an avatar (replacing the previous one) and reframes for its size; null removes it. The scene does not dispose avatars. */
   setAvatar(avatar: SceneAvatar | null): void;
   setBackground(background: BackgroundSpec): void;
@@ -45,15 +52,21 @@ export interface AvatarScene {
 const FIELD_OF_VIEW = 30; // degrees, vertical: little perspective distortion on a body
 const DEFAULT_AVATAR_HEIGHT = 1.76; // metres, framing before an avatar is set
 
-/** Creates the scene: renderer, lights (sceneLighting.ts), camera, background. */
+/**
+ * Creates the scene: renderer (its context made for the quality tier), lights
+ * (sceneLighting.ts), camera, background.
+ *
+ * @throws Error when the browser gives no WebGL 2 context.
+ */
 export function createScene(options: SceneOptions = {}): AvatarScene {
-  const renderer = new WebGLRenderer({
-    canvas: options.canvas,
-    antialias: true,
+  const made = createQualityContext(options.canvas ?? document.createElement('canvas'), options.quality ?? 'auto', {
     // Transparent backgrounds need alpha; tests and captures read pixels back.
     alpha: true,
     preserveDrawingBuffer: true,
   });
+  if (made === null) throw new Error('WebGL 2 is not available');
+  const settings = QUALITY_SETTINGS[made.quality];
+  const renderer = new WebGLRenderer({ canvas: made.canvas, context: made.gl, antialias: settings.antialias, alpha: true, preserveDrawingBuffer: true });
   renderer.outputColorSpace = SRGBColorSpace;
   renderer.toneMapping = NeutralToneMapping;
   renderer.shadowMap.enabled = true;
@@ -70,7 +83,7 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
   scene.add(...lights.objects);
   const key = lights.shadowCaster;
   if (key !== null) {
-    key.shadow.mapSize.set(2048, 2048);
+    key.shadow.mapSize.set(settings.shadowMapSize, settings.shadowMapSize);
     key.shadow.camera.left = -1.6;
     key.shadow.camera.right = 1.6;
     key.shadow.camera.top = 2.2;
@@ -107,6 +120,8 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
     scene,
     camera,
     canvas: renderer.domElement,
+    quality: made.quality,
+    rendererName: made.renderer,
     setAvatar(avatar) {
       if (current !== null) avatarRoot.remove(current.object);
       current = avatar;

@@ -14,12 +14,13 @@ describe('parseAppOptions', () => {
       avatar: null,
       overlay: false,
       stats: false,
+      quality: 'auto',
       warnings: [],
     });
   });
 
   it('must read every option', () => {
-    const options = parseAppOptions('?server=ws://127.0.0.1:9001/ws&room=studio&bg=transparent&ui=0&mirror=1&framing=upper&privacy=true&avatar=https://x.org/a.vrm&overlay&stats=yes');
+    const options = parseAppOptions('?server=ws://127.0.0.1:9001/ws&room=studio&bg=transparent&ui=0&mirror=1&framing=upper&privacy=true&avatar=https://x.org/a.vrm&overlay&stats=yes&quality=low');
     expect(options).toMatchObject({
       server: 'ws://127.0.0.1:9001/ws',
       room: 'studio',
@@ -31,6 +32,7 @@ describe('parseAppOptions', () => {
       avatar: 'https://x.org/a.vrm',
       overlay: true,
       stats: true,
+      quality: 'low',
     });
     expect(options.warnings).toEqual([]);
   });
@@ -50,12 +52,14 @@ describe('parseAppOptions', () => {
   });
 
   it('must keep defaults and explain every bad value', () => {
-    const options = parseAppOptions('room=bad name!&framing=side&ui=maybe&bg=purple');
+    const options = parseAppOptions('room=bad name!&framing=side&ui=maybe&bg=purple&quality=ultra');
     expect(options.room).toBe('default');
+    expect(options.quality).toBe('auto');
     expect(options.framing).toBe('full');
     expect(options.ui).toBe(true);
     expect(options.background).toEqual({ kind: 'room' });
-    expect(options.warnings).toHaveLength(4);
+    expect(options.warnings).toHaveLength(5);
+    expect(options.warnings.join(' ')).toMatch(/quality=auto, high or low/);
     expect(options.warnings.join(' ')).toMatch(/room=bad name!/);
     expect(options.warnings.join(' ')).toMatch(/framing=full or framing=upper/);
     expect(options.warnings.join(' ')).toMatch(/ui=1 or ui=0/);
