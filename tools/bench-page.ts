@@ -19,12 +19,16 @@ import { REPO_ROOT } from './repoPaths';
  * directory, unless --static names a build), starts the bridge replaying the default fixture,
  * opens the page in headless chromium and measures, through window.__hoten:
  *
- *   first_posed_frame_ms      navigation start → the first display frame that applied a worker pose
- *   main_thread_ms_per_frame  time in the requestAnimationFrame callback (apply pose + render),
- *                             mean over `seconds` after a 2 s warm-up
- *   sensor_to_pose_ms         bridge sentAt → the worker's pose ready on the main thread
- *                             (Date.now() − sentAt on arrival, same clock), p50 and p99 over the
- *                             same window; it excludes the wait for the next display frame
+ *   first_posed_frame_ms      navigation start → the first display frame that applied a worker
+ *                             pose has been drawn (its requestAnimationFrame callback, render
+ *                             included, returned)
+ *   main_thread_ms_per_frame  main-thread time spent on poses and frames (applying each pose as it
+ *                             arrives, and the requestAnimationFrame callback: sample, apply,
+ *                             render) per posed display frame, mean over `seconds` after a 2 s warm-up
+ *   sensor_to_pose_ms         bridge sentAt → the worker's pose applied to the avatar on the main
+ *                             thread (Date.now() − sentAt once applied, same clock), p50 and p99
+ *                             over the same window; only the wait for the display's next frame
+ *                             (which draws it) is left out
  *
  * Prints one JSON object on stdout (with --json; otherwise a short table); logs go to stderr.
  * Targets on localhost: first posed frame < 1.5 s, main thread < 4 ms per frame, p99 < 10 ms.

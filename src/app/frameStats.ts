@@ -22,11 +22,14 @@ export interface StatsSnapshot {
   readonly posesReceived: number;
   /** Display frames that applied a worker pose. */
   readonly framesPosed: number;
-  /** performance.now() of the first display frame that applied a worker pose, or null. */
+  /** performance.now() when the first display frame that applied a worker pose had been drawn (its render returned), or null. */
   readonly firstPosedFrameAt: number | null;
-  /** Sum of main-thread ms over all posed frames (per-frame mean = Δtotal / ΔframesPosed). */
+  /**
+   * Main-thread ms summed over all posed frames and over applying poses as they arrive
+   * (per-frame mean = Δtotal / ΔframesPosed).
+   */
   readonly mainThreadMsTotal: number;
-  /** Date.now() − sentAt when a pose arrived on the main thread: p50 and p99 of the recent ones. */
+  /** Date.now() − sentAt when a pose had been applied to the avatar (on arrival): p50 and p99 of the recent ones. */
   readonly sensorToPoseP50Ms: number;
   readonly sensorToPoseP99Ms: number;
   /** Of that, the worker's round trip (frame posted → pose back on the main thread): p50 and p99. */
@@ -47,9 +50,9 @@ export class FrameStats {
   private readonly wireAge = new RollingMean(WINDOW_FRAMES);
   private readonly worker = new RollingMean(WINDOW_FRAMES);
   private readonly mainThread = new RollingMean(WINDOW_FRAMES);
-  /** Main-thread ms summed over every posed frame, for the benchmark (difference two readings). */
+  /** Main-thread ms summed over every posed frame and pose applied on arrival, for the benchmark (difference two readings). */
   mainThreadMsTotal = 0;
-  /** Sensor-to-pose latency at arrival on the main thread. */
+  /** Sensor-to-pose latency: bridge send → the pose applied to the avatar. */
   readonly sensorToPose = new LatencySamples(4096);
   /** Main-thread receipt of the frame → the pose back from the worker, ms. */
   readonly workerRoundTrip = new LatencySamples(4096);
@@ -60,14 +63,24 @@ export class FrameStats {
   /**
    * A pose arrived from the worker.
    *
-   * @param wallNow Date.now() at arrival; `sentAt` is the bridge's, if any.
    * @param roundTripMs performance.now() at arrival − the frame's receivedAt.
    */
-  notePose(workerMs: number, sentAt: number | undefined, wallNow: number, roundTripMs: number): void {
+  notePose(workerMs: number, roundTripMs: number): void {
     this.posesReceived++;
     this.worker.add(workerMs);
     this.workerRoundTrip.add(roundTripMs);
+  }
+
+  /**
+   * A pose was applied to the avatar as it arrived.
+   *
+   * @param sentAt the bridge's Date.now() when it sent the frame, if known.
+   * @param wallNow Date.now() once the pose was applied.
+   * @param mainThreadMs time spent applying it (counted with the frames' main-thread time).
+   */
+  notePoseShown(sentAt: number | undefined, wallNow: number, mainThreadMs: number): void {
     if (sentAt !== undefined) this.sensorToPose.add(wallNow - sentAt);
+    this.mainThreadMsTotal += mainThreadMs;
   }
 
   /**
@@ -86,7 +99,8 @@ export class FrameStats {
     this.lastFrameAt = now;
     this.mainThread.add(mainThreadMs);
     if (!posed) return;
-    if (this.firstPosedFrameAt === null) this.firstPosedFrameAt = now;
+    // Drawn: the frame callback, render included, has returned.
+    if (this.firstPosedFrameAt === null) this.firstPosedFrameAt = now + mainThreadMs;
     this.framesPosed++;
     this.mainThreadMsTotal += mainThreadMs;
     this.frameAge.add(now - receivedAt);

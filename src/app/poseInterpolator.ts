@@ -1,31 +1,38 @@
 import { Quaternion } from 'three';
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 
-/** Poses further apart than this (sensor ms) are not blended: the newest is shown at once. */
+/** Poses further apart than this (sensor ms) are not taken as one motion: the newest is held as it is. */
 export const MAX_BLEND_GAP_MS = 250;
 
+/** How far past the newest pose the display may carry its motion, in sensor intervals. */
+export const MAX_LEAD = 1;
+
 /**
- * Turns worker poses (~30 Hz, arriving with jitter) into a pose for every display frame (60 Hz).
+ * Turns worker poses (~30 Hz, arriving with jitter) into a pose for every display frame
+ * (60 Hz) without holding the newest pose back: a pose is shown as it is the moment it
+ * arrives, and the display frames until the next one continue its motion, the step from the
+ * previous pose to the newest carried on for the time since its arrival (rotations by slerp
+ * past 1, the root linearly). At a steady speed the next pose arrives where the display has got
+ * to, so the motion looks continuous at 60 Hz; after MAX_LEAD of a sensor interval without a
+ * new pose the display holds, so a stall never runs away. The first pose, and one after a gap
+ * longer than MAX_BLEND_GAP_MS, are held as they are.
  *
- * The display runs one sensor interval behind the newest pose: when a pose arrives, the pose on
- * screen at that moment becomes the blend's start, and over the next interval (the sensor time
- * between this pose and the previous one) the display moves to the new pose — rotations by
- * slerp, the root by lerp. Starting from what is on screen keeps the motion continuous when a
- * pose comes early or late. After the interval the newest pose is held until the next one.
+ * (Blending from the previous pose to the newest over the interval after the newest arrives
+ * looks the same at a steady speed, but shows every pose one sensor interval late.)
  *
  * Layouts: root [3] metres, rotations [B×4] x,y,z,w (CANONICAL_BONES order). push() and
  * sample() allocate nothing.
  */
 export class PoseInterpolator {
-  private readonly fromRoot = new Float32Array(3);
-  private readonly fromRotations = new Float32Array(BONE_COUNT * 4);
-  private readonly toRoot = new Float32Array(3);
-  private readonly toRotations = new Float32Array(BONE_COUNT * 4);
+  private readonly previousRoot = new Float32Array(3);
+  private readonly previousRotations = new Float32Array(BONE_COUNT * 4);
+  private readonly latestRoot = new Float32Array(3);
+  private readonly latestRotations = new Float32Array(BONE_COUNT * 4);
   private count = 0;
   private latestT = 0;
   private arrivedAt = 0;
-  /** Length of the current blend, ms (0: no blend, show the newest pose). */
-  private blendMs = 0;
+  /** Sensor time from the previous pose to the newest, ms (0: no motion to continue). */
+  private stepMs = 0;
 
   /** True once a pose was pushed. */
   get hasPose(): boolean {
@@ -35,7 +42,7 @@ export class PoseInterpolator {
   /** Forgets every pose (a new avatar, a new connection). */
   reset(): void {
     this.count = 0;
-    this.blendMs = 0;
+    this.stepMs = 0;
   }
 
   /**
@@ -45,54 +52,44 @@ export class PoseInterpolator {
    * @param arrivedAt performance.now() when it reached the main thread, ms.
    */
   push(rootPosition: ArrayLike<number>, rotations: ArrayLike<number>, t: number, arrivedAt: number): void {
-    if (this.count === 0) {
-      copy(rootPosition, this.toRoot, 3);
-      copy(rotations, this.toRotations, BONE_COUNT * 4);
-      this.fromRoot.set(this.toRoot);
-      this.fromRotations.set(this.toRotations);
-      this.blendMs = 0;
-    } else {
-      // The blend starts from what is on screen now.
-      this.sample(arrivedAt, this.fromRoot, this.fromRotations);
-      copy(rootPosition, this.toRoot, 3);
-      copy(rotations, this.toRotations, BONE_COUNT * 4);
-      const gap = t - this.latestT;
-      this.blendMs = gap > 0 && gap <= MAX_BLEND_GAP_MS ? gap : 0;
-    }
+    const gap = t - this.latestT;
+    this.stepMs = this.count > 0 && gap > 0 && gap <= MAX_BLEND_GAP_MS ? gap : 0;
+    this.previousRoot.set(this.latestRoot);
+    this.previousRotations.set(this.latestRotations);
+    copy(rootPosition, this.latestRoot, 3);
+    copy(rotations, this.latestRotations, BONE_COUNT * 4);
     this.latestT = t;
     this.arrivedAt = arrivedAt;
     this.count++;
   }
 
   /**
-   * The pose to show at `now` (performance.now() ms). `outRoot` and `outRotations` may be the
-   * interpolator's own buffers only through push(); callers pass their own.
+   * The pose to show at `now` (performance.now() ms), written to the caller's buffers.
    *
    * @returns false when no pose was pushed yet (outputs untouched).
    */
   sample(now: number, outRoot: Float32Array, outRotations: Float32Array): boolean {
     if (this.count === 0) return false;
-    const alpha = this.blendFactor(now);
-    if (alpha >= 1) {
-      if (outRoot !== this.toRoot) outRoot.set(this.toRoot);
-      if (outRotations !== this.toRotations) outRotations.set(this.toRotations);
+    const lead = this.lead(now);
+    if (lead === 0) {
+      outRoot.set(this.latestRoot);
+      outRotations.set(this.latestRotations);
       return true;
     }
-    for (let c = 0; c < 3; c++) outRoot[c] = this.fromRoot[c] + (this.toRoot[c] - this.fromRoot[c]) * alpha;
+    for (let c = 0; c < 3; c++) outRoot[c] = this.latestRoot[c] + (this.latestRoot[c] - this.previousRoot[c]) * lead;
     for (let b = 0; b < BONE_COUNT; b++) {
-      // slerpFlat takes the shorter arc (q and −q are the same rotation) and writes in place.
-      // (three types its arguments as number[]; typed arrays work the same.)
-      Quaternion.slerpFlat(outRotations as unknown as number[], b * 4, this.fromRotations as unknown as number[], b * 4, this.toRotations as unknown as number[], b * 4, alpha);
+      // slerpFlat takes the shorter arc (q and −q are the same rotation), extrapolates for t > 1
+      // and writes in place. (three types its arguments as number[]; typed arrays work the same.)
+      Quaternion.slerpFlat(outRotations as unknown as number[], b * 4, this.previousRotations as unknown as number[], b * 4, this.latestRotations as unknown as number[], b * 4, 1 + lead);
     }
     return true;
   }
 
-  /** How far the display is from the blend's start (0) to the newest pose (1) at `now`. */
-  blendFactor(now: number): number {
-    if (this.count === 0) return 0;
-    if (this.blendMs <= 0) return 1;
-    const alpha = (now - this.arrivedAt) / this.blendMs;
-    return alpha <= 0 ? 0 : alpha >= 1 ? 1 : alpha;
+  /** How far past the newest pose the display is at `now`, in steps of the last sensor interval: 0 … MAX_LEAD. */
+  lead(now: number): number {
+    if (this.count === 0 || this.stepMs <= 0) return 0;
+    const lead = (now - this.arrivedAt) / this.stepMs;
+    return lead <= 0 ? 0 : lead >= MAX_LEAD ? MAX_LEAD : lead;
   }
 }
 

@@ -36,9 +36,19 @@ export interface AvatarSource {
 }
 
 /**
- * The requestAnimationFrame loop: takes worker poses as they arrive, and every display frame
- * interpolates the newest two, places the avatar (centred, feet on the floor), applies the
- * pose, updates the overlay and renders. The frame callback allocates nothing.
+ * How long the loop waits for its first pose before it draws the avatar in its rest pose, ms
+ * (no bridge, no sensor frames, no worker). Until then nothing is drawn but the hidden warm-up
+ * (AvatarScene.renderHidden): with a software renderer every frame drawn before the first pose
+ * costs a tenth of a second or more of the time that the first pose needs.
+ */
+export const FIRST_POSE_GRACE_MS = 3000;
+
+/**
+ * The requestAnimationFrame loop. A worker pose is applied to the avatar the moment it arrives
+ * (placed: centred, feet on the floor); every display frame then samples the interpolator
+ * (which carries the newest pose's motion on at 60 Hz), applies that, updates the overlay and
+ * renders. Before the first pose it draws nothing (FIRST_POSE_GRACE_MS) except, once, a hidden
+ * warm-up that compiles the scene's shaders. Frame and pose callbacks allocate nothing.
  */
 export class RenderLoop {
   readonly details = new PoseDetails();
@@ -63,6 +73,11 @@ export class RenderLoop {
   private overlayScale = 1;
   private handle: number | null = null;
   private lastFrameAt: number | null = null;
+  /** performance.now() of the last placement update (a pose arrival or a frame). */
+  private lastShownAt: number | null = null;
+  private startedAt = 0;
+  /** The avatar whose shaders the hidden warm-up compiled. */
+  private warmedUp: Avatar | null = null;
   private readonly tick = (): void => this.frame();
 
   constructor(scene: AvatarScene, avatars: AvatarSource, overlay: SkeletonOverlay, legend: OverlayLegend, stats: FrameStats) {
@@ -78,7 +93,11 @@ export class RenderLoop {
     return this.stats.framesPosed > 0;
   }
 
-  /** A pose from the worker (SynthesisWorkerClient.onPose). */
+  /**
+   * A pose from the worker (SynthesisWorkerClient.onPose): applied to the avatar at once, so
+   * the next display frame shows it whenever that comes. The sensor-to-pose latency is taken
+   * here, after the pose is applied: the wait for the display's next frame is all that follows.
+   */
   acceptPose(pose: PoseMessage, arrivedAt: number): void {
     this.interpolator.push(pose.rootPosition, pose.rotations, pose.t, arrivedAt);
     const details = this.details;
@@ -90,7 +109,9 @@ export class RenderLoop {
     details.boneSource.set(pose.boneSource.subarray(0, BONE_COUNT));
     details.jointReliable.set(pose.jointReliable.subarray(0, SENSOR_JOINT_COUNT));
     details.sensorPositions.set(pose.sensorPositions.subarray(0, SENSOR_JOINT_COUNT * 3));
-    this.stats.notePose(pose.workerMs, pose.sentAt, Date.now(), arrivedAt - pose.receivedAt);
+    this.stats.notePose(pose.workerMs, arrivedAt - pose.receivedAt);
+    const started = performance.now();
+    if (this.show(started)) this.stats.notePoseShown(pose.sentAt, Date.now(), performance.now() - started);
   }
 
   /** A new avatar is on screen: its size sets the overlay's scale. */
@@ -116,12 +137,31 @@ export class RenderLoop {
   }
 
   start(): void {
-    if (this.handle === null) this.handle = requestAnimationFrame(this.tick);
+    if (this.handle !== null) return;
+    this.startedAt = performance.now();
+    this.handle = requestAnimationFrame(this.tick);
   }
 
   stop(): void {
     if (this.handle !== null) cancelAnimationFrame(this.handle);
     this.handle = null;
+  }
+
+  /**
+   * Applies the pose for `now` to the avatar (interpolated, placed).
+   *
+   * @returns false when there is no avatar or no pose yet.
+   */
+  private show(now: number): boolean {
+    const avatar = this.avatars.current;
+    if (avatar === null || !this.interpolator.sample(now, this.sampledRoot, this.displayedRotations)) return false;
+    const dt = this.lastShownAt === null ? 0 : Math.max(0, now - this.lastShownAt) / 1000;
+    this.lastShownAt = now;
+    this.placement.update(this.sampledRoot, this.displayedRotations, dt, this.displayedRoot);
+    avatar.applyPose(this.displayedRoot, this.displayedRotations);
+    this.displayedT = this.details.t;
+    this.displayedAt = now;
+    return true;
   }
 
   private frame(): void {
@@ -130,20 +170,20 @@ export class RenderLoop {
     const dt = this.lastFrameAt === null ? 0 : (now - this.lastFrameAt) / 1000;
     this.lastFrameAt = now;
     const avatar = this.avatars.current;
-    let posed = false;
-    if (avatar !== null && this.interpolator.sample(now, this.sampledRoot, this.displayedRotations)) {
-      this.placement.update(this.sampledRoot, this.displayedRotations, dt, this.displayedRoot);
-      avatar.applyPose(this.displayedRoot, this.displayedRotations);
-      this.displayedT = this.details.t;
-      this.displayedAt = now;
-      posed = true;
-      if (this.overlayVisible) {
-        const d = this.details;
-        this.overlay.update(this.placement.positions, this.placement.worldRotations, this.placement.offset, d.boneSource, d.sensorPositions, d.jointReliable);
-        this.legend.showSegment(d.segment);
-      }
+    const posed = this.show(now);
+    if (posed && this.overlayVisible) {
+      const d = this.details;
+      this.overlay.update(this.placement.positions, this.placement.worldRotations, this.placement.offset, d.boneSource, d.sensorPositions, d.jointReliable);
+      this.legend.showSegment(d.segment);
     }
     avatar?.update(dt);
+    if (!posed && !this.posed) {
+      if (avatar !== null && this.warmedUp !== avatar) {
+        this.scene.renderHidden();
+        this.warmedUp = avatar;
+      }
+      if (now - this.startedAt < FIRST_POSE_GRACE_MS) return;
+    }
     this.scene.render();
     const wireAge = Number.isNaN(this.details.sentAt) ? Number.NaN : Date.now() - this.details.sentAt;
     this.stats.noteFrame(now, performance.now() - now, posed, this.details.receivedAt, wireAge);

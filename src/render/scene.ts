@@ -45,6 +45,12 @@ export interface AvatarScene {
   /** Resizes the drawing buffer (CSS pixels) and refits the camera. */
   setSize(width: number, height: number): void;
   render(): void;
+  /**
+   * Renders through a one-pixel scissor: every shader program and pipeline the next frame
+   * needs gets compiled now (seconds on a software renderer) while almost nothing is drawn,
+   * so the page can prepare its first frame before it has a pose to show.
+   */
+  renderHidden(): void;
   /** Frees the renderer and the background; the canvas stays in the page. */
   dispose(): void;
 }
@@ -152,6 +158,12 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
     },
     render() {
       renderer.render(scene, camera);
+    },
+    renderHidden() {
+      renderer.setScissorTest(true);
+      renderer.setScissor(0, 0, 1, 1);
+      renderer.render(scene, camera);
+      renderer.setScissorTest(false);
     },
     dispose() {
       if (current !== null) avatarRoot.remove(current.object);

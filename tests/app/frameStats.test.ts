@@ -51,28 +51,34 @@ describe('FrameStats', () => {
     const stats = new FrameStats();
     stats.noteFrame(10, 0.5, false, 0, Number.NaN);
     expect(stats.firstPosedFrameAt).toBeNull();
-    stats.notePose(2.5, 1_000, 1_004, 3);
-    stats.notePose(3.5, 1_033, 1_036, 2);
+    stats.notePose(2.5, 3);
+    stats.notePoseShown(1_000, 1_004, 0.25);
+    stats.notePose(3.5, 2);
+    stats.notePoseShown(1_033, 1_036, 0.25);
     stats.noteFrame(26, 2, true, 20, 12);
     stats.noteFrame(42, 4, true, 30, 14);
     const snapshot = stats.snapshot();
-    expect(snapshot.firstPosedFrameAt).toBe(26);
+    // Drawn when the first posed frame's callback (2 ms, the render included) returned.
+    expect(snapshot.firstPosedFrameAt).toBe(28);
     expect(snapshot.framesPosed).toBe(2);
     expect(snapshot.posesReceived).toBe(2);
     expect(snapshot.frameAgeMs).toBe(9);
     expect(snapshot.wireAgeMs).toBe(13);
     expect(snapshot.workerMs).toBe(3);
     expect(snapshot.mainThreadMs).toBeCloseTo(6.5 / 3, 9);
-    expect(snapshot.mainThreadMsTotal).toBe(6);
+    // Posed frames and the poses applied on arrival both count as main-thread time.
+    expect(snapshot.mainThreadMsTotal).toBe(6.5);
     expect(snapshot.sensorToPoseP50Ms).toBe(3);
     expect(snapshot.sensorToPoseP99Ms).toBe(4);
     expect(snapshot.workerRoundTripP50Ms).toBe(2);
     expect(snapshot.workerRoundTripP99Ms).toBe(3);
   });
 
-  it('must not record a sensor-to-pose sample without sentAt', () => {
+  it('must not record a sensor-to-pose sample without sentAt, nor for a pose that was not applied', () => {
     const stats = new FrameStats();
-    stats.notePose(1, undefined, 5, 1);
+    stats.notePose(1, 1);
+    stats.notePoseShown(undefined, 5, 0.1);
+    expect(stats.posesReceived).toBe(1);
     expect(stats.sensorToPose.total).toBe(0);
     expect(stats.snapshot().sensorToPoseP99Ms).toBeNaN();
   });

@@ -1,6 +1,6 @@
 import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { MAX_BLEND_GAP_MS, PoseInterpolator } from '../../src/app/poseInterpolator';
+import { MAX_BLEND_GAP_MS, MAX_LEAD, PoseInterpolator } from '../../src/app/poseInterpolator';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 
 function pose(angle: number, x: number): { root: Float32Array; rotations: Float32Array } {
@@ -36,37 +36,56 @@ describe('PoseInterpolator', () => {
     expect(Array.from(rotations)).toEqual(Array.from(first.rotations));
   });
 
-  it('must blend over one sensor interval: lerp root, slerp rotations', () => {
+  it('must show the newest pose as it arrives, not one sensor interval later', () => {
     const interpolator = new PoseInterpolator();
     const a = pose(0, 0);
     const b = pose(0.6, 0.3);
     interpolator.push(a.root, a.rotations, 0, 1000);
     interpolator.push(b.root, b.rotations, 33.3, 1033);
     interpolator.sample(1033, root, rotations);
-    expect(root[0]).toBeCloseTo(0, 6);
-    expect(yAngle(rotations, 5)).toBeCloseTo(0, 5);
-    interpolator.sample(1033 + 33.3 / 2, root, rotations);
-    expect(root[0]).toBeCloseTo(0.15, 5);
-    expect(yAngle(rotations, 5)).toBeCloseTo(0.3, 5);
-    // Unit length is kept (slerp, not a component lerp).
-    expect(Math.hypot(...rotations.subarray(20, 24))).toBeCloseTo(1, 6);
-    interpolator.sample(1033 + 100, root, rotations);
     expect(root[0]).toBeCloseTo(0.3, 6);
     expect(yAngle(rotations, 5)).toBeCloseTo(0.6, 5);
   });
 
-  it('must start a new blend from what is on screen, so an early pose causes no jump', () => {
+  it('must carry the last step on between poses: lerp root, slerp rotations past the newest', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0, 0);
+    const b = pose(0.6, 0.3);
+    interpolator.push(a.root, a.rotations, 0, 1000);
+    interpolator.push(b.root, b.rotations, 33.3, 1033);
+    interpolator.sample(1033 + 33.3 / 2, root, rotations);
+    expect(interpolator.lead(1033 + 33.3 / 2)).toBeCloseTo(0.5, 9);
+    expect(root[0]).toBeCloseTo(0.45, 5);
+    expect(yAngle(rotations, 5)).toBeCloseTo(0.9, 5);
+    // Unit length is kept (slerp, not a component lerp).
+    expect(Math.hypot(...rotations.subarray(20, 24))).toBeCloseTo(1, 6);
+  });
+
+  it('must meet the next pose where a steady motion has got to, so the display moves on evenly', () => {
+    const interpolator = new PoseInterpolator();
+    const shown: number[] = [];
+    for (let i = 0; i < 4; i++) {
+      const p = pose(0.1 * i, 0.03 * i);
+      interpolator.push(p.root, p.rotations, i * 33, i * 33);
+      for (const at of [i * 33, i * 33 + 16.5]) {
+        interpolator.sample(at, root, rotations);
+        shown.push(root[0]);
+      }
+    }
+    // From the second pose on, every display frame (60 Hz) moves half a sensor step.
+    const steps = shown.slice(2).map((x, i, all) => (i === 0 ? Number.NaN : x - all[i - 1])).slice(1);
+    for (const step of steps) expect(step).toBeCloseTo(0.015, 6);
+  });
+
+  it('must hold after MAX_LEAD of an interval when no new pose comes', () => {
     const interpolator = new PoseInterpolator();
     const a = pose(0, 0);
     const b = pose(0, 0.3);
-    const c = pose(0, 0.6);
     interpolator.push(a.root, a.rotations, 0, 0);
-    interpolator.push(b.root, b.rotations, 33, 33);
-    interpolator.sample(49.5, root, rotations);
-    const shown = root[0];
-    interpolator.push(c.root, c.rotations, 66, 49.5);
-    interpolator.sample(49.5, root, rotations);
-    expect(root[0]).toBeCloseTo(shown, 6);
+    interpolator.push(b.root, b.rotations, 30, 30);
+    interpolator.sample(30 + 1000, root, rotations);
+    expect(interpolator.lead(30 + 1000)).toBe(MAX_LEAD);
+    expect(root[0]).toBeCloseTo(0.3 + 0.3 * MAX_LEAD, 6);
   });
 
   it('must take the short way between q and −q', () => {
@@ -78,19 +97,19 @@ describe('PoseInterpolator', () => {
     interpolator.push(b.root, b.rotations, 30, 30);
     interpolator.sample(45, root, rotations);
     const q = new Quaternion().fromArray(rotations, 0);
-    const expected = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), 0.3);
+    const expected = new Quaternion().setFromAxisAngle(new Vector3(0, 1, 0), 0.5);
     expect(Math.abs(q.dot(expected))).toBeCloseTo(1, 6);
   });
 
-  it('must not blend across a long gap (a stall, a reconnect)', () => {
+  it('must not carry motion across a long gap (a stall, a reconnect)', () => {
     const interpolator = new PoseInterpolator();
     const a = pose(0, 0);
     const b = pose(0, 1);
     interpolator.push(a.root, a.rotations, 0, 0);
     interpolator.push(b.root, b.rotations, MAX_BLEND_GAP_MS + 1, 300);
-    interpolator.sample(300, root, rotations);
+    interpolator.sample(320, root, rotations);
     expect(root[0]).toBe(1);
-    expect(interpolator.blendFactor(300)).toBe(1);
+    expect(interpolator.lead(320)).toBe(0);
   });
 
   it('must not modify its inputs, and forget everything on reset', () => {
