@@ -19,7 +19,7 @@ import type { RenderLoop } from './renderLoop';
  *              the avatar, and of the newest worker pose its bone sources, sensor joint
  *              reliability and presence, segment and timestamps; null before the first
  *   stats()    StatsSnapshot (fps, frame age, worker ms, first posed frame, …) and dropped frames
- *   latency()  sensor-to-pose samples, ms: Date.now() − sentAt when each pose reached the main thread
+ *   latency()  sensor-to-pose samples, ms: Date.now() − sentAt once each pose was applied to the avatar (on arrival)
  *   joints()   canonical joints of the pose on screen, projected to CSS pixels of the canvas
  *   messages() every message shown to the person, oldest first
  */
