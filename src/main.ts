@@ -14,11 +14,11 @@ import { FrameStats } from './app/frameStats';
 import { installIdleFade } from './app/idleControls';
 import { installShortcuts } from './app/keyboardShortcuts';
 import { MessageArea } from './app/messageArea';
-import { markMilestone } from './app/milestones';
+import { markMilestone, whenMilestone } from './app/milestones';
 import { OverlayLegend } from './app/overlayLegend';
 import { PrivacyIndicator } from './app/privacyIndicator';
 import { PrivacyMode } from './app/privacyMode';
-import { RenderLoop } from './app/renderLoop';
+import { FIRST_POSE_GRACE_MS, RenderLoop } from './app/renderLoop';
 import { runShortcut } from './app/runShortcut';
 import { SkeletonOverlay } from './app/skeletonOverlay';
 import { startScene } from './app/startScene';
@@ -36,6 +36,14 @@ const options = parseAppOptions(location.search);
 const store = new AppStore({ ui: options.ui, overlay: options.overlay, stats: options.stats, mirror: options.mirror, framing: options.framing, privacy: options.privacy, background: options.background });
 const messages = new MessageArea();
 for (const warning of options.warnings) messages.show({ kind: 'warning', title: 'Ignored a URL option', detail: warning, timeoutMs: 15_000 });
+
+// The controls join the page with the avatar's first posed frame, a connection problem or no
+// 3D graphics, at the latest after FIRST_POSE_GRACE_MS (index.html keeps them out of the first
+// paint, which costs a software compositor about half a second the first posed frame would wait for).
+const uiLayer = requireElement('ui', HTMLDivElement);
+const showControls = (): void => uiLayer.removeAttribute('data-starting');
+void whenMilestone('first-posed-frame').then(showControls);
+setTimeout(showControls, FIRST_POSE_GRACE_MS);
 
 // Everything that does not need the scene starts first, in parallel: the scene holds this
 // thread for a while (seconds with a software renderer: the context, the shaders). The worker
@@ -72,6 +80,7 @@ const connection = new BridgeConnection(socketUrl, browserConnectionEnvironment(
     if (notice === 'clear') messages.clear(CONNECTION_MESSAGE_KEY);
     else if (notice !== null) messages.show(notice);
     if (state.kind === 'disconnected' || state.kind === 'failed') privacy.disconnected();
+    if (state.kind === 'disconnected' || state.kind === 'failed' || state.kind === 'no-frames') showControls();
   },
   onFrame: (message, receivedAt) => {
     markMilestone('first-frame');
@@ -102,6 +111,7 @@ connection.start();
 const scene = startScene(requireElement('view', HTMLCanvasElement), options, messages);
 if (scene === null) {
   // Without 3D graphics there is nothing to drive.
+  showControls();
   connection.stop();
   worker.dispose();
   avatarDownloadAbort.abort();
@@ -121,9 +131,8 @@ if (scene === null) {
   const statsPanel = new StatsPanel(() => stats.snapshot());
   const loadFile = (file: File): void => void avatars.load(file, file.name);
   new ControlBar(store, loadFile);
-  const controls = requireElement('ui', HTMLDivElement);
-  bindViewSettings(store, { scene, loop: renderLoop, statsPanel, legend, controls, root: document.documentElement });
-  installIdleFade(window, controls, requireElement('controls', HTMLElement));
+  bindViewSettings(store, { scene, loop: renderLoop, statsPanel, legend, controls: uiLayer, root: document.documentElement });
+  installIdleFade(window, uiLayer, requireElement('controls', HTMLElement));
   installShortcuts(window, (action) => runShortcut(store, action));
   installAvatarDrop(window, loadFile);
   const fitToWindow = (): void => {
