@@ -88,7 +88,7 @@ const connection = new BridgeConnection(socketUrl, browserConnectionEnvironment(
   },
   onHello: (hello) => {
     markMilestone('socket-hello');
-    privacy.bridgeHello(hello.privacy);
+    privacy.bridgeHello(hello.privacy, hello.mayConfigure);
   },
   onConfig: (config) => privacy.bridgeConfig(config.privacy),
   onConfigRefused: () => privacy.bridgeRefused(),

@@ -76,13 +76,19 @@ export class PrivacyMode {
     return user;
   }
 
-  /** A new connection's hello: the room's privacy now. A request made earlier is sent now. */
-  bridgeHello(privacy: boolean): void {
+  /**
+   * A new connection's hello: the room's privacy now, and whether this connection may change it
+   * (hello.mayConfigure; absent from older bridges, which then answer a config with a refusal).
+   * A request made earlier is sent now, or, where the bridge says no, applied on this page only.
+   */
+  bridgeHello(privacy: boolean, mayConfigure?: boolean): void {
     this.bridgePrivacy = privacy;
-    this.refused = false;
+    this.refused = mayConfigure === false;
     this.sent = null;
-    if (this.store.state.privacy && !privacy) this.send(true);
-    else if (!this.store.state.privacy && privacy) this.follow(true);
+    if (this.store.state.privacy && !privacy) {
+      if (this.refused) this.warnStillStreamed();
+      else this.send(true);
+    } else if (!this.store.state.privacy && privacy) this.follow(true);
     this.refresh();
   }
 
@@ -127,7 +133,7 @@ export class PrivacyMode {
   }
 
   private send(privacy: boolean): boolean {
-    if (!this.targets.sendToBridge(privacy)) return false;
+    if (this.refused || !this.targets.sendToBridge(privacy)) return false;
     this.sent = privacy;
     return true;
   }

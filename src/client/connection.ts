@@ -144,14 +144,14 @@ export class BridgeConnection {
   /**
    * Sends `{type:'config', privacy}` (docs/protocol.md, Privacy): the room's publisher may, and
    * so may a page on the sensor's own computer for a room fed by the bridge's own source. The
-   * hello does not say which we are, so the first config tells: the bridge answers with a
-   * `config` to everyone (onConfig), or with NOT_ALLOWED (onConfigRefused), after which this
+   * hello's `mayConfigure` says which we are; a bridge without that field tells by its answer:
+   * a `config` to everyone (onConfig), or NOT_ALLOWED (onConfigRefused), after which this
    * connection sends no more (each refusal counts as a bad message on the bridge).
    *
-   * @returns true when sent; false when not connected or already refused.
+   * @returns true when sent; false when not connected, not allowed by the hello, or already refused.
    */
   sendPrivacy(privacy: boolean): boolean {
-    if (this.socket === null || this.socket.readyState !== OPEN || this.hello === null || this.configRefused) return false;
+    if (this.socket === null || this.socket.readyState !== OPEN || this.hello === null || this.configRefused || this.hello.mayConfigure === false) return false;
     this.socket.send(encodeMessage({ type: 'config', privacy }));
     this.configPending = true;
     return true;

@@ -127,6 +127,24 @@ describe('PrivacyMode', () => {
     expect(sent).toEqual([true, true]);
   });
 
+  it('must not send config where the hello says this page may not change privacy, and work on this page only', () => {
+    const { store, mode, link, sent, worker, level, reports } = setup(true);
+    link.connected = true;
+    mode.bridgeHello(false, false);
+    expect(sent).toEqual([]);
+    expect(level()).toBe('local-only');
+    expect(worker.at(-1)).toEqual({ privacy: true });
+    expect(reports).toHaveLength(1);
+    expect(reports[0]).toMatchObject({ kind: 'warning', title: 'The bridge still streams the full body' });
+    expect(mode.prepareUser(user())!.joints.slice(8).every((joint) => joint === null)).toBe(true);
+    store.toggle('privacy');
+    store.toggle('privacy');
+    expect(sent).toEqual([]);
+    // Where the hello allows it, the request goes to the bridge.
+    mode.bridgeHello(false, true);
+    expect(sent).toEqual([true]);
+  });
+
   it('must leave frames alone while the bridge applies privacy itself, or nobody asked', () => {
     const { store, mode, link } = setup(false);
     expect(mode.prepareUser(user())!.joints.every((joint) => joint !== null)).toBe(true);

@@ -233,6 +233,15 @@ describe('BridgeConnection', () => {
     expect(connection.serverHello?.privacy).toBe(true);
   });
 
+  it('must not send privacy config where the hello says mayConfigure: false', () => {
+    const { env, connection } = setup();
+    connection.start();
+    env.socket.open();
+    env.socket.message({ ...HELLO, mayConfigure: false });
+    expect(connection.sendPrivacy(true)).toBe(false);
+    expect(env.socket.sent.some((text) => JSON.parse(text).type === 'config')).toBe(false);
+  });
+
   it('must send privacy config once connected, and stop after the bridge refused it', () => {
     const { env, connection, events } = setup();
     connection.start();
