@@ -4,33 +4,24 @@ import { BridgeConnection } from './client/connection';
 import { createSynthesisWorker, SEGMENT_DATABASE_URL } from './client/createSynthesisWorker';
 import { resolveSocketUrl } from './client/socketUrl';
 import { SynthesisWorkerClient } from './client/synthesisWorkerClient';
-import { installAvatarDrop } from './app/avatarDrop';
-import { AvatarSlot, startAvatarDownload } from './app/avatarSlot';
+import { startAvatarDownload } from './app/avatarDownload';
 import { CONNECTION_MESSAGE_KEY, connectionNotice } from './app/connectionNotice';
-import { ControlBar } from './app/controlBar';
-import { installDebugHook, type DebugState } from './app/debugHook';
+import type { DebugState } from './app/debugHook';
 import { requireElement } from './app/dom';
 import { FrameStats } from './app/frameStats';
-import { installIdleFade } from './app/idleControls';
-import { installShortcuts } from './app/keyboardShortcuts';
 import { MessageArea } from './app/messageArea';
 import { markMilestone, whenMilestone } from './app/milestones';
-import { OverlayLegend } from './app/overlayLegend';
 import { PrivacyIndicator } from './app/privacyIndicator';
 import { PrivacyMode } from './app/privacyMode';
-import { FIRST_POSE_GRACE_MS, RenderLoop } from './app/renderLoop';
-import { runShortcut } from './app/runShortcut';
-import { SkeletonOverlay } from './app/skeletonOverlay';
-import { startScene } from './app/startScene';
-import { StatsPanel } from './app/statsPanel';
+import type { RenderLoop } from './app/renderLoop';
+import { FIRST_POSE_GRACE_MS } from './app/startupTiming';
 import { StatusPill } from './app/statusPill';
 import { DEFAULT_AVATAR_URL, parseAppOptions } from './app/urlOptions';
-import { bindViewSettings } from './app/viewSettings';
 
 // Wiring only: bridge connection → synthesis worker → render loop, and the controls around them.
-
-/** Longest wait for the worker to start before the avatar and the shaders, ms (it takes ~0.1 s). */
-const WORKER_START_WAIT_MS = 500;
+// This module is small and starts the worker, the socket and the avatar's download at once; the
+// renderer (three.js, most of the page's code) loads meanwhile and makes the scene
+// (app/startView.ts).
 
 const options = parseAppOptions(location.search);
 const store = new AppStore({ ui: options.ui, overlay: options.overlay, stats: options.stats, mirror: options.mirror, framing: options.framing, privacy: options.privacy, background: options.background });
@@ -48,7 +39,7 @@ setTimeout(showControls, FIRST_POSE_GRACE_MS);
 // Everything that does not need the scene starts first, in parallel: the scene holds this
 // thread for a while (seconds with a software renderer: the context, the shaders). The worker
 // downloads and reads the database itself, the socket connects and the avatar downloads
-// meanwhile; their callbacks run only once this module waits below, after the scene exists.
+// while the renderer's code is fetched and compiled.
 const stats = new FrameStats();
 let loop: RenderLoop | null = null;
 let workerStatus: DebugState['worker'] = 'starting';
@@ -106,68 +97,21 @@ const privacy = new PrivacyMode(store, {
 worker.init(new URL(SEGMENT_DATABASE_URL, document.baseURI).href, { privacy: privacy.effective });
 connection.start();
 
-// The WebGL context next, while the GPU process is still idle (once the page has painted, a
-// software renderer is busy with that for a second).
-const scene = startScene(requireElement('view', HTMLCanvasElement), options, messages);
-if (scene === null) {
-  // Without 3D graphics there is nothing to drive.
+try {
+  const view = await import('./app/startView');
+  loop = await view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, showControls, socketUrl, avatarDownload, avatarDownloadAbort, workerStatus: () => workerStatus });
+} catch (error) {
+  // The renderer's code did not arrive (the bridge stopped while the page loaded, or a newer
+  // release replaced the files): nothing can be drawn without it.
   showControls();
   connection.stop();
   worker.dispose();
   avatarDownloadAbort.abort();
-} else {
-  markMilestone('scene-ready');
-  const overlay = new SkeletonOverlay();
-  scene.scene.add(overlay.object);
-  const legend = new OverlayLegend();
-  // The loop reads the avatar slot only when a frame is drawn, after both exist.
-  const renderLoop: RenderLoop = new RenderLoop(scene, { get current() { return avatars.current; } }, overlay, legend, stats);
-  loop = renderLoop;
-  const avatars = new AvatarSlot(scene, (message) => messages.show(message), (avatar) => {
-    markMilestone('avatar-ready');
-    renderLoop.avatarChanged(avatar);
-  });
-
-  const statsPanel = new StatsPanel(() => stats.snapshot());
-  const loadFile = (file: File): void => void avatars.load(file, file.name);
-  new ControlBar(store, loadFile);
-  bindViewSettings(store, { scene, loop: renderLoop, statsPanel, legend, controls: uiLayer, root: document.documentElement });
-  installIdleFade(window, uiLayer, requireElement('controls', HTMLElement));
-  installShortcuts(window, (action) => runShortcut(store, action));
-  installAvatarDrop(window, loadFile);
-  const fitToWindow = (): void => {
-    scene.setSize(window.innerWidth, window.innerHeight);
-    overlay.setResolution(window.innerWidth, window.innerHeight);
-  };
-  fitToWindow();
-  window.addEventListener('resize', fitToWindow);
-
-  installDebugHook(window, {
-    loop: renderLoop,
-    scene,
-    stats: () => stats.snapshot(),
-    droppedFrames: () => worker.droppedFrames,
-    latency: () => stats.sensorToPose.toArray(),
-    connection: () => connection.state,
-    socketUrl,
-    bridgePrivacy: () => privacy.bridge,
-    worker: () => workerStatus,
-    avatar: () => avatars.status,
-    avatarHipsHeight: () => avatars.current?.hipsHeight ?? null,
-    view: () => store.state,
-    messages: () => messages.history,
-  });
-
-  // The worker starts, and gets its init, only through tasks on this thread: let that happen
-  // before the avatar's parse and the shader warm-up hold the thread, so the database downloads
-  // and is read meanwhile.
-  await worker.whenStarted(WORKER_START_WAIT_MS);
-  void avatars.loadInitial(options.avatar, avatarDownload ?? undefined);
-  renderLoop.start();
-
-  window.addEventListener('pagehide', () => {
-    connection.stop();
-    worker.dispose();
-    renderLoop.stop();
-  });
+  messages.show({ kind: 'error', title: 'The page could not load its renderer', detail: `${error instanceof Error ? error.message : String(error)}. Reload the page; if the bridge was restarted or updated meanwhile, that fetches the current files.` });
 }
+
+window.addEventListener('pagehide', () => {
+  connection.stop();
+  worker.dispose();
+  loop?.stop();
+});

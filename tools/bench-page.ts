@@ -30,6 +30,11 @@ import { REPO_ROOT } from './repoPaths';
  *                             over the same window; only the wait for the display's next frame
  *                             (which draws it) is left out
  *
+ * The browser is started with a new profile (nothing cached, no compiled shaders) and first
+ * shows a plain page for BROWSER_SETTLE_MS, as a user's browser has before they open the app:
+ * a browser's own start (its GPU process, its compositor's shaders) is not the page's load.
+ * The app then opens in a new tab.
+ *
  * Prints one JSON object on stdout (with --json; otherwise a short table); logs go to stderr.
  * Targets on localhost: first posed frame < 1.5 s, main thread < 4 ms per frame, p99 < 10 ms.
  */
@@ -39,6 +44,9 @@ const CHROMIUM_ARGS = ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsa
 const FIXTURE = 'tests/fixtures/default.skel.jsonl';
 const WARM_UP_MS = 2000;
 const FIRST_POSE_TIMEOUT_MS = 60_000;
+/** How long the browser shows a plain page before the app is opened, ms. */
+const BROWSER_SETTLE_MS = 1000;
+const PLAIN_PAGE = 'data:text/html,<!doctype html><title>start</title><body style="background:%23202428;color:%23eee;font:16px sans-serif"><p>Browser started.</p></body>';
 
 type HookWindow = Window & { __hoten?: HotenDebugHook };
 
@@ -89,6 +97,10 @@ async function main(): Promise<void> {
     log(`bridge on ${bridge.url}, replaying ${FIXTURE}`);
     const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM, headless: true, args: CHROMIUM_ARGS, viewport: { width, height }, deviceScaleFactor: 1 });
     cleanup = [() => context.close(), ...cleanup];
+    const plain = context.pages()[0] ?? (await context.newPage());
+    await plain.goto(PLAIN_PAGE);
+    await plain.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve))));
+    await plain.waitForTimeout(BROWSER_SETTLE_MS);
     const page = await context.newPage();
     page.on('console', (message) => {
       if (message.type() === 'error' || message.type() === 'warning') log(`page ${message.type()}: ${message.text()}`);

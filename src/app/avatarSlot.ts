@@ -47,7 +47,7 @@ export class AvatarSlot {
    * The first avatar: `url` (from ?avatar=) if given, else the default; when `url` fails, the
    * message says so and the default avatar is loaded instead.
    *
-   * @param download the download of the first URL tried, when already started (startAvatarDownload).
+   * @param download the download of the first URL tried, when already started (startAvatarDownload in avatarDownload.ts).
    */
   async loadInitial(url: string | null, download?: Promise<Response>): Promise<void> {
     if (url !== null && (await this.load(url, url, download))) return;
@@ -95,26 +95,6 @@ export class AvatarSlot {
     this.avatar?.dispose();
     this.avatar = null;
   }
-}
-
-/**
- * Starts downloading the first avatar (`?avatar=` or the default) at page start, before the
- * scene exists, for AvatarSlot.loadInitial. A failure surfaces there, with the usual message;
- * null when `url` is not a URL at all (loadInitial reports that too).
- */
-export function startAvatarDownload(url: string, pageUrl: string, signal: AbortSignal): Promise<Response> | null {
-  let resolved: URL;
-  try {
-    resolved = new URL(url, pageUrl);
-  } catch {
-    // Not a URL: loadAvatar gives the message when it tries the same string.
-    return null;
-  }
-  const response = fetch(resolved, { signal });
-  // Rejections are handled where the response is awaited (loadAvatar); this only keeps the
-  // browser from reporting one as unhandled while the scene is still being made.
-  response.catch(() => undefined);
-  return response;
 }
 
 function shortName(label: string): string {

@@ -6,6 +6,7 @@ import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import type { PoseMessage } from '../worker/messages';
 import type { FrameStats } from './frameStats';
 import { markMilestone } from './milestones';
+import { FIRST_POSE_GRACE_MS } from './startupTiming';
 import type { OverlayLegend } from './overlayLegend';
 import { PoseInterpolator } from './poseInterpolator';
 import { RootPlacement } from './rootPlacement';
@@ -34,14 +35,6 @@ export class PoseDetails {
 export interface AvatarSource {
   readonly current: Avatar | null;
 }
-
-/**
- * How long the loop waits for its first pose before it draws the avatar in its rest pose, ms
- * (no bridge, no sensor frames, no worker). Until then nothing is drawn but the hidden warm-up
- * (AvatarScene.renderHidden): with a software renderer every frame drawn before the first pose
- * costs a tenth of a second or more of the time that the first pose needs.
- */
-export const FIRST_POSE_GRACE_MS = 3000;
 
 /**
  * The requestAnimationFrame loop. A worker pose is applied to the avatar the moment it arrives

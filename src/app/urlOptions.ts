@@ -1,4 +1,4 @@
-import { type BackgroundSpec, parseBackground } from '../render/backgrounds';
+import { type BackgroundSpec, parseBackground } from '../render/backgroundSpec';
 import type { Framing } from '../render/cameraFraming';
 import { parseQuality, type QualityRequest } from '../render/renderQuality';
 import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';

@@ -1,4 +1,4 @@
-import type { BackgroundSpec } from '../render/backgrounds';
+import type { BackgroundSpec } from '../render/backgroundSpec';
 import type { Framing } from '../render/cameraFraming';
 
 /**

@@ -1,7 +1,8 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { FrameStats } from '../../src/app/frameStats';
 import type { OverlayLegend } from '../../src/app/overlayLegend';
-import { FIRST_POSE_GRACE_MS, RenderLoop } from '../../src/app/renderLoop';
+import { RenderLoop } from '../../src/app/renderLoop';
+import { FIRST_POSE_GRACE_MS } from '../../src/app/startupTiming';
 import type { SkeletonOverlay } from '../../src/app/skeletonOverlay';
 import type { Avatar } from '../../src/render/loadAvatar';
 import type { AvatarScene } from '../../src/render/scene';

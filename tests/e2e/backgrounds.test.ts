@@ -96,6 +96,22 @@ describe('backgrounds and avatars (browser)', () => {
     await waitForVisibility(page, '.message[data-kind="error"]', true);
   }, E2E_TEST_TIMEOUT_MS);
 
+  it('must say so, and stop the socket, when the renderer\'s code cannot be loaded', async () => {
+    // A page of its own: the renderer's chunk (startView-*.js, fetched after the page's small
+    // first module has started the worker and the socket) is refused by the network.
+    const broken = await session.browser.context.newPage();
+    try {
+      await broken.route(/\/assets\/startView-[^/]*\.js$/, (route) => route.abort('connectionrefused'));
+      await broken.goto(new URL('/', session.baseUrl).href);
+      const text = await waitForText(broken, '.message[data-kind="error"]', /The page could not load its renderer/, 20_000);
+      expect(text).toMatch(/Reload the page/);
+      await waitForVisibility(broken, '.message[data-kind="error"]', true);
+      await waitForText(broken, '#status-text', /^Stopped/, 10_000);
+    } finally {
+      await broken.close();
+    }
+  }, E2E_TEST_TIMEOUT_MS);
+
   /** The page of the drop tests (loaded once for both). */
   let dropPage: AppPage | null = null;
 

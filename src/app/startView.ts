@@ -1,0 +1,109 @@
+import type { AppStore } from '../client/appState';
+import type { BridgeConnection } from '../client/connection';
+import type { SynthesisWorkerClient } from '../client/synthesisWorkerClient';
+import { installAvatarDrop } from './avatarDrop';
+import { AvatarSlot } from './avatarSlot';
+import { ControlBar } from './controlBar';
+import { installDebugHook, type DebugState } from './debugHook';
+import { requireElement } from './dom';
+import type { FrameStats } from './frameStats';
+import { installIdleFade } from './idleControls';
+import { installShortcuts } from './keyboardShortcuts';
+import type { MessageArea } from './messageArea';
+import { markMilestone } from './milestones';
+import { OverlayLegend } from './overlayLegend';
+import type { PrivacyMode } from './privacyMode';
+import { RenderLoop } from './renderLoop';
+import { runShortcut } from './runShortcut';
+import { SkeletonOverlay } from './skeletonOverlay';
+import { startScene } from './startScene';
+import { StatsPanel } from './statsPanel';
+import type { AppOptions } from './urlOptions';
+import { bindViewSettings } from './viewSettings';
+
+/** Longest wait for the worker to start before the avatar and the shaders, ms (it takes ~0.1 s). */
+const WORKER_START_WAIT_MS = 500;
+
+/** What main.ts has started before the renderer's code was loaded. */
+export interface ViewContext {
+  readonly options: AppOptions;
+  readonly store: AppStore;
+  readonly messages: MessageArea;
+  readonly stats: FrameStats;
+  readonly worker: SynthesisWorkerClient;
+  readonly connection: BridgeConnection;
+  readonly privacy: PrivacyMode;
+  /** The controls' layer (#ui), and the call that shows it. */
+  readonly uiLayer: HTMLDivElement;
+  readonly showControls: () => void;
+  readonly socketUrl: string;
+  /** The first avatar's download, started with the page (null: not a URL). */
+  readonly avatarDownload: Promise<Response> | null;
+  readonly avatarDownloadAbort: AbortController;
+  readonly workerStatus: () => DebugState['worker'];
+}
+
+/**
+ * The view: the three.js scene on the page's canvas, the avatar, the render loop and the
+ * controls, wired to what main.ts started. Without WebGL the page says so, stops the socket and
+ * the worker (there is nothing to drive), and null is returned.
+ */
+export async function startView(context: ViewContext): Promise<RenderLoop | null> {
+  const { options, store, messages, stats, worker, connection, privacy, uiLayer } = context;
+  const scene = startScene(requireElement('view', HTMLCanvasElement), options, messages);
+  if (scene === null) {
+    context.showControls();
+    connection.stop();
+    worker.dispose();
+    context.avatarDownloadAbort.abort();
+    return null;
+  }
+  markMilestone('scene-ready');
+  const overlay = new SkeletonOverlay();
+  scene.scene.add(overlay.object);
+  const legend = new OverlayLegend();
+  // The loop reads the avatar slot only when a frame is drawn, after both exist.
+  const renderLoop: RenderLoop = new RenderLoop(scene, { get current() { return avatars.current; } }, overlay, legend, stats);
+  const avatars = new AvatarSlot(scene, (message) => messages.show(message), (avatar) => {
+    markMilestone('avatar-ready');
+    renderLoop.avatarChanged(avatar);
+  });
+
+  const statsPanel = new StatsPanel(() => stats.snapshot());
+  const loadFile = (file: File): void => void avatars.load(file, file.name);
+  new ControlBar(store, loadFile);
+  bindViewSettings(store, { scene, loop: renderLoop, statsPanel, legend, controls: uiLayer, root: document.documentElement });
+  installIdleFade(window, uiLayer, requireElement('controls', HTMLElement));
+  installShortcuts(window, (action) => runShortcut(store, action));
+  installAvatarDrop(window, loadFile);
+  const fitToWindow = (): void => {
+    scene.setSize(window.innerWidth, window.innerHeight);
+    overlay.setResolution(window.innerWidth, window.innerHeight);
+  };
+  fitToWindow();
+  window.addEventListener('resize', fitToWindow);
+
+  installDebugHook(window, {
+    loop: renderLoop,
+    scene,
+    stats: () => stats.snapshot(),
+    droppedFrames: () => worker.droppedFrames,
+    latency: () => stats.sensorToPose.toArray(),
+    connection: () => connection.state,
+    socketUrl: context.socketUrl,
+    bridgePrivacy: () => privacy.bridge,
+    worker: context.workerStatus,
+    avatar: () => avatars.status,
+    avatarHipsHeight: () => avatars.current?.hipsHeight ?? null,
+    view: () => store.state,
+    messages: () => messages.history,
+  });
+
+  // The worker starts, and gets its init, only through tasks on this thread (it has had them
+  // while this code loaded, so this rarely waits): the avatar's parse and the shader warm-up
+  // hold the thread next.
+  await worker.whenStarted(WORKER_START_WAIT_MS);
+  void avatars.loadInitial(options.avatar, context.avatarDownload ?? undefined);
+  renderLoop.start();
+  return renderLoop;
+}
