@@ -82,6 +82,10 @@ export async function startView(context: ViewContext): Promise<RenderLoop | null
   };
   fitToWindow();
   window.addEventListener('resize', fitToWindow);
+  // The background at once, before the avatar: the first frame with the canvas in it costs a
+  // software compositor a third of a second, which is better spent now, while the worker reads
+  // the database, than after the first pose.
+  scene.render();
 
   installDebugHook(window, {
     loop: renderLoop,
