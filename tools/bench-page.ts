@@ -127,7 +127,7 @@ async function measureOnce(options: RunOptions, run: string): Promise<RunResult>
     log(
       `${run} ${frames} posed display frames (${(frames / options.seconds).toFixed(1)} fps), ${after.poses - before.poses} poses, ${after.dropped - before.dropped} frames dropped before the worker; ` +
         `main thread ${(result.mainThreadMs / frames).toFixed(2)} ms/frame; sensor-to-pose p50 ${percentileOf(latency, 50)} p99 ${percentileOf(latency, 99)} ms, ` +
-        `of which the worker round trip (frame on the main thread → pose back) p50 ${round(after.roundTrip[0], 1)} p99 ${round(after.roundTrip[1], 1)} ms; worker ${after.workerMs.toFixed(2)} ms per frame; avatar ${state.avatar.source}`,
+        `worker round trip since the page opened (frame on the main thread → pose back, the start-up included) p50 ${round(after.roundTrip[0], 1)} p99 ${round(after.roundTrip[1], 1)} ms; worker ${after.workerMs.toFixed(2)} ms per frame; avatar ${state.avatar.source}`,
     );
     return result;
   } finally {
