@@ -10,6 +10,7 @@ import { parseArgs } from 'node:util';
 import { loadBvhFolder } from '../src/motion/loadBvhFolder';
 import { buildSegmentDatabase } from '../src/database/buildSegmentDatabase';
 import { writeSegmentDatabase } from '../src/database/writeSegmentDatabase';
+import { computeReliabilityPriors } from '../src/synthesis/reliability/reliabilityPriors';
 import { readSegmentDatabase } from '../src/database/readSegmentDatabase';
 import { summarizeDatabase } from '../src/database/summarizeDatabase';
 import { measureQuantisationError } from '../src/database/measureQuantisationError';
@@ -83,7 +84,10 @@ if (values.sweep) {
   process.exit(0);
 }
 
-const content = buildSegmentDatabase(clips, thresholds);
+const built = buildSegmentDatabase(clips, thresholds);
+// The reliability priors are stored too, so a page does not compute them at every start.
+const priors = computeReliabilityPriors(readSegmentDatabase(writeSegmentDatabase(built)));
+const content = { ...built, meanLocal: priors.meanLocal, jumpLimits: priors.jumpLimits };
 const bytes = writeSegmentDatabase(content);
 mkdirSync(dirname(out), { recursive: true });
 writeFileSync(out, bytes);

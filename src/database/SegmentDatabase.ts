@@ -14,6 +14,8 @@ import type { SegmentDatabaseMeta } from './segmentsFormat';
  *   segmentBoxes   Float32Array [boxes × B × 8]  per box of SEGMENTS_PER_BOX consecutive segments: min xyzw, max xyzw of the means (w ≥ 0 hemisphere)
  *   limits         Float32Array [B × 4]          p99.9 angular speed (rad/s), p99.9 angular acceleration (rad/s²), max speed, max acceleration of the local rotation
  *   coverage       Uint8Array  [B × 256]         16×16 octahedral grid of each bone's direction in its parent's frame: frames seen, saturating at 255
+ *   meanLocal      Float32Array [B × 4]         optional, with jumpLimits: the reliability priors (reliabilityPriors.ts) stored by
+ *   jumpLimits     Float32Array [15]            npm run build:segments, so a page need not compute them; absent, they are computed at load
  */
 export interface SegmentDatabaseContent {
   meta: SegmentDatabaseMeta;
@@ -26,6 +28,8 @@ export interface SegmentDatabaseContent {
   segmentBoxes: Float32Array;
   limits: Float32Array;
   coverage: Uint8Array;
+  meanLocal?: Float32Array;
+  jumpLimits?: Float32Array;
 }
 
 /** A loaded database: the content plus its counts. */

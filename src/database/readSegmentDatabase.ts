@@ -63,6 +63,7 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
   for (const name of Object.keys(BLOCKS) as BlockName[]) {
     const spec = BLOCKS[name];
     const entry = found.get(spec.tag);
+    if (!entry && 'optional' in spec) continue;
     if (!entry) throw new SegmentDatabaseError('MISSING_BLOCK', `segment database has no ${spec.tag} block (${spec.what})`);
     if (entry.type !== spec.type) throw new SegmentDatabaseError('BAD_BLOCK', `block ${spec.tag} has element type ${entry.type}, expected ${spec.type}`);
     if (entry.cols !== spec.cols) throw new SegmentDatabaseError('BAD_BLOCK', `block ${spec.tag} has ${entry.cols} columns, expected ${spec.cols}`);
@@ -74,6 +75,10 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
     const at = base + entry.offset;
     views[name] = spec.type === ELEMENT_I16 ? new Int16Array(buffer, at, count) : spec.type === ELEMENT_I32 ? new Int32Array(buffer, at, count) : spec.type === ELEMENT_F32 ? new Float32Array(buffer, at, count) : new Uint8Array(buffer, at, count);
     rows[name] = entry.rows;
+    if ('rows' in spec && entry.rows !== spec.rows) throw new SegmentDatabaseError('BAD_BLOCK', `block ${spec.tag} has ${entry.rows} rows, expected ${spec.rows}`);
+  }
+  if ((views.meanLocal === undefined) !== (views.jumpLimits === undefined)) {
+    throw new SegmentDatabaseError('BAD_BLOCK', `blocks ${BLOCKS.meanLocal.tag} and ${BLOCKS.jumpLimits.tag} (the reliability priors) come together or not at all; rebuild it with npm run build:segments`);
   }
 
   let meta: SegmentDatabaseMeta;
@@ -122,5 +127,6 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
     segmentBoxes: views.segmentBoxes as Float32Array,
     limits: views.limits as Float32Array,
     coverage: views.coverage as Uint8Array,
+    ...(views.meanLocal === undefined ? {} : { meanLocal: views.meanLocal as Float32Array, jumpLimits: views.jumpLimits as Float32Array }),
   };
 }

@@ -1,4 +1,5 @@
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
+import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { ROTATION_BYTES } from './rotationCodec';
 
 /**
@@ -33,6 +34,10 @@ export interface BlockSpec {
   readonly type: ElementType;
   readonly cols: number | null;
   readonly what: string;
+  /** Rows the block must have (null: set by other blocks, checked by the reader). */
+  readonly rows?: number;
+  /** May be absent: the reader leaves the field undefined (what it holds is then computed at load). */
+  readonly optional?: true;
 }
 
 export const BLOCKS = {
@@ -46,6 +51,8 @@ export const BLOCKS = {
   limits: { tag: 'LIMT', type: ELEMENT_F32, cols: 4, what: 'bones × [p99.9 angular speed rad/s, p99.9 angular acceleration rad/s², max speed, max acceleration]' },
   coverage: { tag: 'DIRC', type: ELEMENT_U8, cols: COVERAGE_GRID * COVERAGE_GRID, what: 'bones × octahedral grid of the bone direction in its parent frame: frames seen (saturating at 255)' },
   meta: { tag: 'META', type: ELEMENT_U8, cols: 1, what: 'UTF-8 JSON: clip names, fps, thresholds, codec' },
+  meanLocal: { tag: 'PRML', type: ELEMENT_F32, cols: 4, rows: BONE_COUNT, optional: true, what: 'bones × time-averaged local rotation x, y, z, w (the clavicles; identity for the other bones): a reliability prior' },
+  jumpLimits: { tag: 'PRJL', type: ELEMENT_F32, cols: 1, rows: SENSOR_JOINT_COUNT, optional: true, what: 'sensor joints × p99.9 one-frame displacement relative to the body centre, metres: a reliability prior' },
 } as const satisfies Record<string, BlockSpec>;
 
 export type BlockName = keyof typeof BLOCKS;

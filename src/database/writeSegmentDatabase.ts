@@ -19,7 +19,7 @@ type BlockArray = Uint8Array | Int16Array | Int32Array | Float32Array;
  */
 export function writeSegmentDatabase(content: SegmentDatabaseContent): Uint8Array {
   const metaBytes = new TextEncoder().encode(JSON.stringify(content.meta));
-  const arrays: Record<BlockName, BlockArray> = {
+  const arrays: Record<BlockName, BlockArray | undefined> = {
     rotations: content.rotations,
     rootPositions: content.rootPositions,
     contacts: content.contacts,
@@ -30,13 +30,16 @@ export function writeSegmentDatabase(content: SegmentDatabaseContent): Uint8Arra
     limits: content.limits,
     coverage: content.coverage,
     meta: metaBytes,
+    meanLocal: content.meanLocal,
+    jumpLimits: content.jumpLimits,
   };
-  const names = Object.keys(BLOCKS) as BlockName[];
+  // Optional blocks are written when the content has them.
+  const names = (Object.keys(BLOCKS) as BlockName[]).filter((name) => arrays[name] !== undefined);
   const align = (n: number) => Math.ceil(n / BLOCK_ALIGNMENT) * BLOCK_ALIGNMENT;
   let cursor = align(HEADER_BYTES + names.length * BLOCK_ENTRY_BYTES);
   const layout = names.map((name) => {
     const spec = BLOCKS[name];
-    const array = arrays[name];
+    const array = arrays[name]!;
     const cols = spec.cols;
     if (array.length % cols !== 0) throw new RangeError(`block ${spec.tag}: ${array.length} values is not a whole number of rows of ${cols}`);
     const entry = { name, rows: array.length / cols, cols, offset: cursor, bytes: array.length * ELEMENT_SIZE[spec.type] };
@@ -59,7 +62,7 @@ export function writeSegmentDatabase(content: SegmentDatabaseContent): Uint8Arra
     view.setUint32(at + 12, entry.cols, true);
     view.setUint32(at + 16, entry.offset, true);
     view.setUint32(at + 20, entry.bytes, true);
-    const array = arrays[entry.name];
+    const array = arrays[entry.name]!;
     // Typed arrays use the platform's byte order, little-endian on every platform this runs on
     // (x86-64, ARM); a big-endian host would need a byte swap here and in the reader.
     out.set(new Uint8Array(array.buffer, array.byteOffset, entry.bytes), entry.offset);

@@ -6,6 +6,7 @@ import { BLOCKS } from '../../src/database/segmentsFormat';
 import { decodeRotation, ROTATION_BYTES } from '../../src/database/rotationCodec';
 import { averageQuaternions } from '../../src/math/quaternionAverage';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
+import { SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { rotationAngleDegrees } from '../math/quaternionHelpers';
 import { blockEntry, bodySpaceRotations, SMALL_THRESHOLDS, smallClips, smallContent } from './smallDatabase';
 import { buildSegmentDatabase } from '../../src/database/buildSegmentDatabase';
@@ -187,6 +188,24 @@ describe('readSegmentDatabase', () => {
     const corrupt = copy();
     corrupt.set(new TextEncoder().encode('CONX'), blockEntry(corrupt, 'CONT'));
     expectReadError(corrupt, 'MISSING_BLOCK', /no CONT block \(frames × foot contact bits/);
+  });
+
+  it('must read the reliability priors when both blocks are there, and refuse one without the other or a wrong row count', () => {
+    const meanLocal = new Float32Array(BONE_COUNT * 4).map((_, i) => (i % 4 === 3 ? 1 : 0));
+    const jumpLimits = new Float32Array(SENSOR_JOINT_COUNT).fill(0.03);
+    const withPriors = writeSegmentDatabase({ ...content, meanLocal, jumpLimits });
+    expect([...readSegmentDatabase(withPriors.slice()).jumpLimits!]).toEqual([...jumpLimits]);
+    expect(readSegmentDatabase(copy()).jumpLimits).toBeUndefined();
+
+    const alone = withPriors.slice();
+    alone.set(new TextEncoder().encode('PRJX'), blockEntry(alone, 'PRJL'));
+    expectReadError(alone, 'BAD_BLOCK', /blocks PRML and PRJL \(the reliability priors\) come together or not at all/);
+
+    const short = withPriors.slice();
+    const entry = blockEntry(short, 'PRJL');
+    view(short).setUint32(entry + 8, SENSOR_JOINT_COUNT - 1, true);
+    view(short).setUint32(entry + 20, (SENSOR_JOINT_COUNT - 1) * 4, true);
+    expectReadError(short, 'BAD_BLOCK', new RegExp(`block PRJL has ${SENSOR_JOINT_COUNT - 1} rows, expected ${SENSOR_JOINT_COUNT}`));
   });
 
   it('must refuse a segment range outside its clip with BAD_VALUE', () => {

@@ -2,8 +2,17 @@ import { describe, expect, it } from 'vitest';
 import { writeSegmentDatabase } from '../../src/database/writeSegmentDatabase';
 import { BLOCK_ALIGNMENT, BLOCK_ENTRY_BYTES, BLOCKS, ELEMENT_SIZE, HEADER_BYTES, SEGMENTS_MAGIC, SEGMENTS_VERSION } from '../../src/database/segmentsFormat';
 import type { SegmentDatabaseContent } from '../../src/database/SegmentDatabase';
+import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
+import { SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { smallContent } from './smallDatabase';
+
+/** smallContent() with the optional blocks too (made-up priors: the writer does not read them). */
+function fullContent(): SegmentDatabaseContent {
+  const meanLocal = new Float32Array(BONE_COUNT * 4).map((_, i) => (i % 4 === 3 ? 1 : 0.01 * i));
+  const jumpLimits = Float32Array.from({ length: SENSOR_JOINT_COUNT }, (_, j) => 0.02 + 0.001 * j);
+  return { ...smallContent(), meanLocal, jumpLimits };
+}
 
 function copyContent(content: SegmentDatabaseContent): SegmentDatabaseContent {
   return structuredClone(content);
@@ -22,7 +31,7 @@ describe('writeSegmentDatabase', () => {
   });
 
   it('must write the header: magic, version, bone count, block count, reserved 0', () => {
-    const bytes = writeSegmentDatabase(smallContent());
+    const bytes = writeSegmentDatabase(fullContent());
     const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
     expect(new TextDecoder().decode(bytes.subarray(0, 8))).toBe(SEGMENTS_MAGIC);
     expect(view.getUint32(8, true)).toBe(SEGMENTS_VERSION);
@@ -32,7 +41,7 @@ describe('writeSegmentDatabase', () => {
   });
 
   it('must lay the blocks out in table order on 8-byte boundaries, zero padded, rows × cols × size long', () => {
-    const content = smallContent();
+    const content = fullContent();
     const bytes = writeSegmentDatabase(content);
     const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
     const names = Object.keys(BLOCKS) as (keyof typeof BLOCKS)[];
@@ -51,7 +60,7 @@ describe('writeSegmentDatabase', () => {
       expect(bytes.subarray(previousEnd, offset).every((byte) => byte === 0)).toBe(true);
       previousEnd = offset + length;
       if (name !== 'meta') {
-        const array = content[name];
+        const array = content[name]!;
         expect(length).toBe(array.byteLength);
         expect(Buffer.compare(bytes.subarray(offset, offset + length), new Uint8Array(array.buffer, array.byteOffset, array.byteLength))).toBe(0);
       } else {
@@ -59,6 +68,25 @@ describe('writeSegmentDatabase', () => {
       }
     });
     expect(bytes.byteLength).toBe(Math.ceil(previousEnd / BLOCK_ALIGNMENT) * BLOCK_ALIGNMENT);
+  });
+
+  it('must leave out the optional blocks (the reliability priors) when the content has none', () => {
+    const bytes = writeSegmentDatabase(smallContent());
+    const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+    const required = Object.values(BLOCKS).filter((spec) => !('optional' in spec));
+    expect(view.getUint32(16, true)).toBe(required.length);
+    const tags = Array.from({ length: required.length }, (_, i) => String.fromCharCode(...bytes.subarray(HEADER_BYTES + i * BLOCK_ENTRY_BYTES, HEADER_BYTES + i * BLOCK_ENTRY_BYTES + 4)));
+    expect(tags).toEqual(required.map((spec) => spec.tag));
+    const database = readSegmentDatabase(bytes);
+    expect(database.meanLocal).toBeUndefined();
+    expect(database.jumpLimits).toBeUndefined();
+  });
+
+  it('must read back the optional blocks it wrote', () => {
+    const content = fullContent();
+    const database = readSegmentDatabase(writeSegmentDatabase(content));
+    expect([...database.meanLocal!]).toEqual([...content.meanLocal!]);
+    expect([...database.jumpLimits!]).toEqual([...content.jumpLimits!]);
   });
 
   it('must write little-endian numbers', () => {

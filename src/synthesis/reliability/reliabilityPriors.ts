@@ -8,7 +8,8 @@ import { bodyCentre } from './bodyMotion';
 
 /**
  * What the reliability cues take from the segment database beyond its `limits` and `coverage`
- * blocks, computed once per database (construction time, allocates; cached per database):
+ * blocks, stored in the database by build:segments or computed once per database (construction
+ * time, allocates; cached per database):
  *   meanLocal      [B×4]  time-averaged local rotation of the clavicles (identity for the other
  *                         bones): a parent the sensor did not determine this frame (no neck: no
  *                         clavicle) between sensed bones, to turn world rotations into parent frames
@@ -23,11 +24,15 @@ export interface ReliabilityPriors {
 
 const cache = new WeakMap<SegmentDatabase, ReliabilityPriors>();
 
-/** The priors of a database (computed on first use, then cached). */
+/**
+ * The priors of a database: the ones it stores (its PRML and PRJL blocks, written by
+ * npm run build:segments), or else computed on first use and cached.
+ */
 export function reliabilityPriors(database: SegmentDatabase): ReliabilityPriors {
+  if (database.meanLocal !== undefined && database.jumpLimits !== undefined) return { meanLocal: database.meanLocal, jumpLimits: database.jumpLimits };
   let priors = cache.get(database);
   if (!priors) {
-    priors = computePriors(database);
+    priors = computeReliabilityPriors(database);
     cache.set(database, priors);
   }
   return priors;
@@ -45,7 +50,11 @@ export const JUMP_LIMIT_SAMPLES = 6000;
 /** Bones the sensor may leave out between sensed ones (the clavicles, when the neck is missing). */
 const BETWEEN_BONES = [BONE_INDEX.leftShoulder, BONE_INDEX.rightShoulder];
 
-function computePriors(database: SegmentDatabase): ReliabilityPriors {
+/**
+ * The priors computed from the database's frames, whatever it stores (about 0.1 s for the
+ * shipped database on a cold start: build:segments stores them so the page need not). Allocates.
+ */
+export function computeReliabilityPriors(database: SegmentDatabase): ReliabilityPriors {
   const frames = database.frames;
   const meanLocal = new Float32Array(BONE_COUNT * 4);
   for (let b = 0; b < BONE_COUNT; b++) meanLocal[b * 4 + 3] = 1;
