@@ -8,6 +8,10 @@ export default defineConfig({
     outDir: 'dist',
     emptyOutDir: true,
     target: 'es2022',
+    // The renderer's chunk (three.js, three-vrm, the view: about 815 kB) loads after the page's
+    // small first module has started the worker and the socket (src/main.ts); one chunk is right
+    // for it, so vite's 500 kB warning would only be noise.
+    chunkSizeWarningLimit: 900,
   },
   worker: {
     format: 'es',
