@@ -97,9 +97,9 @@ const privacy = new PrivacyMode(store, {
 worker.init(new URL(SEGMENT_DATABASE_URL, document.baseURI).href, { privacy: privacy.effective });
 connection.start();
 
+let view: typeof import('./app/startView') | null = null;
 try {
-  const view = await import('./app/startView');
-  loop = await view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, showControls, socketUrl, avatarDownload, avatarDownloadAbort, workerStatus: () => workerStatus });
+  view = await import('./app/startView');
 } catch (error) {
   // The renderer's code did not arrive (the bridge stopped while the page loaded, or a newer
   // release replaced the files): nothing can be drawn without it.
@@ -108,6 +108,9 @@ try {
   worker.dispose();
   avatarDownloadAbort.abort();
   messages.show({ kind: 'error', title: 'The page could not load its renderer', detail: `${error instanceof Error ? error.message : String(error)}. Reload the page; if the bridge was restarted or updated meanwhile, that fetches the current files.` });
+}
+if (view !== null) {
+  loop = await view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, showControls, socketUrl, avatarDownload, avatarDownloadAbort, workerStatus: () => workerStatus });
 }
 
 window.addEventListener('pagehide', () => {
