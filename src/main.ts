@@ -110,7 +110,7 @@ try {
   messages.show({ kind: 'error', title: 'The page could not load its renderer', detail: `${error instanceof Error ? error.message : String(error)}. Reload the page; if the bridge was restarted or updated meanwhile, that fetches the current files.` });
 }
 if (view !== null) {
-  loop = await view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, showControls, socketUrl, avatarDownload, avatarDownloadAbort, workerStatus: () => workerStatus });
+  loop = view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, showControls, socketUrl, avatarDownload, avatarDownloadAbort, workerStatus: () => workerStatus });
 }
 
 window.addEventListener('pagehide', () => {

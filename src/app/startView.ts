@@ -48,7 +48,7 @@ export interface ViewContext {
  * controls, wired to what main.ts started. Without WebGL the page says so, stops the socket and
  * the worker (there is nothing to drive), and null is returned.
  */
-export async function startView(context: ViewContext): Promise<RenderLoop | null> {
+export function startView(context: ViewContext): RenderLoop | null {
   const { options, store, messages, stats, worker, connection, privacy, uiLayer } = context;
   const scene = startScene(requireElement('view', HTMLCanvasElement), options, messages);
   if (scene === null) {
@@ -105,9 +105,10 @@ export async function startView(context: ViewContext): Promise<RenderLoop | null
 
   // The worker starts, and gets its init, only through tasks on this thread (it has had them
   // while this code loaded, so this rarely waits): the avatar's parse and the shader warm-up
-  // hold the thread next.
-  await worker.whenStarted(WORKER_START_WAIT_MS);
-  void avatars.loadInitial(options.avatar, context.avatarDownload ?? undefined);
-  renderLoop.start();
+  // hold the thread next. Poses that arrive meanwhile are applied already (the loop exists).
+  void worker.whenStarted(WORKER_START_WAIT_MS).then(() => {
+    void avatars.loadInitial(options.avatar, context.avatarDownload ?? undefined);
+    renderLoop.start();
+  });
   return renderLoop;
 }
