@@ -46,5 +46,3 @@ export function parseBackground(query: string | URLSearchParams): ParsedBackgrou
     warning: `Unknown background "${raw}": use bg=transparent, green, room or a colour #rrggbb (written %23rrggbb in a URL). Showing the room.`,
   };
 }
-
-/** How the renderer clears and what stands behind the avatar for one background. */

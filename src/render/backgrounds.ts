@@ -4,8 +4,8 @@ import { type BackgroundSpec, CHROMA_GREEN } from './backgroundSpec';
 import { SCENE_LIGHTING, type SceneLighting } from './sceneLighting';
 
 // The backgrounds of backgroundSpec.ts (see there), drawn with three.js.
-export { type BackgroundSpec, CHROMA_GREEN, DEFAULT_BACKGROUND, type ParsedBackground, parseBackground } from './backgroundSpec';
 
+/** How the renderer clears and what stands behind the avatar for one background. */
 export interface Backdrop {
   /** sRGB clear colour and alpha. */
   readonly clearColor: Color;

@@ -1,5 +1,6 @@
 import { Group, NeutralToneMapping, type Object3D, PCFShadowMap, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer } from 'three';
-import { type Backdrop, type BackgroundSpec, createBackdrop, DEFAULT_BACKGROUND } from './backgrounds';
+import { type Backdrop, createBackdrop } from './backgrounds';
+import { type BackgroundSpec, DEFAULT_BACKGROUND } from './backgroundSpec';
 import { type Framing, frameCamera, HEIGHT_PER_HIPS_HEIGHT } from './cameraFraming';
 import { createQualityContext, QUALITY_SETTINGS, type QualityRequest, type RenderQuality } from './renderQuality';
 import { buildLights, SCENE_LIGHTING } from './sceneLighting';

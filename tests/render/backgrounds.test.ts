@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Vector3 } from 'three';
-import { CHROMA_GREEN, createBackdrop, DEFAULT_BACKGROUND, parseBackground, ROOM_WALL, ROOM_WALL_GLOW } from '../../src/render/backgrounds';
+import { createBackdrop, ROOM_WALL, ROOM_WALL_GLOW } from '../../src/render/backgrounds';
+import { CHROMA_GREEN, DEFAULT_BACKGROUND, parseBackground } from '../../src/render/backgroundSpec';
 import { flatSurfaceColor } from '../../src/render/flatSurfaceColor';
 import { SCENE_LIGHTING } from '../../src/render/sceneLighting';
 
