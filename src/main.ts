@@ -97,20 +97,25 @@ const privacy = new PrivacyMode(store, {
 worker.init(new URL(SEGMENT_DATABASE_URL, document.baseURI).href, { privacy: privacy.effective });
 connection.start();
 
+/** Nothing can be drawn: stop driving the page and show the controls (and the message). */
+const giveUp = (): void => {
+  showControls();
+  connection.stop();
+  worker.dispose();
+  avatarDownloadAbort.abort();
+};
+
 let view: typeof import('./app/startView') | null = null;
 try {
   view = await import('./app/startView');
 } catch (error) {
   // The renderer's code did not arrive (the bridge stopped while the page loaded, or a newer
   // release replaced the files): nothing can be drawn without it.
-  showControls();
-  connection.stop();
-  worker.dispose();
-  avatarDownloadAbort.abort();
+  giveUp();
   messages.show({ kind: 'error', title: 'The page could not load its renderer', detail: `${error instanceof Error ? error.message : String(error)}. Reload the page; if the bridge was restarted or updated meanwhile, that fetches the current files.` });
 }
 if (view !== null) {
-  loop = view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, showControls, socketUrl, avatarDownload, avatarDownloadAbort, workerStatus: () => workerStatus });
+  loop = view.startView({ options, store, messages, stats, worker, connection, privacy, uiLayer, giveUp, socketUrl, avatarDownload, workerStatus: () => workerStatus });
 }
 
 window.addEventListener('pagehide', () => {

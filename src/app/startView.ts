@@ -33,13 +33,13 @@ export interface ViewContext {
   readonly worker: SynthesisWorkerClient;
   readonly connection: BridgeConnection;
   readonly privacy: PrivacyMode;
-  /** The controls' layer (#ui), and the call that shows it. */
+  /** The controls' layer (#ui). */
   readonly uiLayer: HTMLDivElement;
-  readonly showControls: () => void;
+  /** Stops the socket, the worker and the avatar download and shows the controls: nothing can be drawn. */
+  readonly giveUp: () => void;
   readonly socketUrl: string;
   /** The first avatar's download, started with the page (null: not a URL). */
   readonly avatarDownload: Promise<Response> | null;
-  readonly avatarDownloadAbort: AbortController;
   readonly workerStatus: () => DebugState['worker'];
 }
 
@@ -52,10 +52,7 @@ export function startView(context: ViewContext): RenderLoop | null {
   const { options, store, messages, stats, worker, connection, privacy, uiLayer } = context;
   const scene = startScene(requireElement('view', HTMLCanvasElement), options, messages);
   if (scene === null) {
-    context.showControls();
-    connection.stop();
-    worker.dispose();
-    context.avatarDownloadAbort.abort();
+    context.giveUp();
     return null;
   }
   markMilestone('scene-ready');

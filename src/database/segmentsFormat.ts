@@ -34,7 +34,7 @@ export interface BlockSpec {
   readonly type: ElementType;
   readonly cols: number | null;
   readonly what: string;
-  /** Rows the block must have (null: set by other blocks, checked by the reader). */
+  /** Rows the block must have (absent: set by other blocks, checked by the reader). */
   readonly rows?: number;
   /** May be absent: the reader leaves the field undefined (what it holds is then computed at load). */
   readonly optional?: true;
