@@ -19,6 +19,20 @@ export interface PeerLimits {
   messageRatePerSecond: number;
 }
 
+/** Where a connection comes from, as its admission found it. */
+export interface PeerOrigin {
+  /** On the bridge's own machine (loopback, no proxy): the person at the sensor. */
+  local: boolean;
+  /** The page was served by this bridge, or the client is no web page. */
+  ownPage: boolean;
+  /** Remote address (plain IPv4 for IPv4-mapped). */
+  address: string;
+  /** The browser's Origin header, if any. */
+  origin: string | undefined;
+}
+
+const REMOTE_CLIENT: PeerOrigin = Object.freeze({ local: false, ownPage: false, address: '', origin: undefined });
+
 /**
  * One WebSocket connection: its room and role, heartbeat flag, abuse accounting and the
  * bounded send used for frames. Frames are never queued in the bridge: when more than
@@ -43,15 +57,12 @@ export class Peer {
   private messageTokens: number;
   private tokensUpdatedAt: number;
 
-  /**
-   * The connection comes from this machine (a loopback address): the person at the sensor.
-   * Such a viewer may switch privacy for a room fed by the bridge's own source.
-   */
-  readonly local: boolean;
+  /** Where the connection comes from (see UpgradeTicket): decides who may switch privacy. */
+  readonly from: PeerOrigin;
 
-  constructor(ws: WebSocket, room: Room, limits: PeerLimits, now: number, local = false) {
+  constructor(ws: WebSocket, room: Room, limits: PeerLimits, now: number, from: PeerOrigin = REMOTE_CLIENT) {
     this.ws = ws;
-    this.local = local;
+    this.from = from;
     this.room = room;
     this.limits = limits;
     this.messageTokens = limits.messageRatePerSecond;
@@ -89,11 +100,17 @@ export class Peer {
   }
 
   /**
-   * Whether this peer may send config (the room's privacy): the room's publisher, or a viewer on
-   * the bridge's own machine (loopback) of a room fed by the bridge's own source.
+   * Whether this peer may send config (the room's privacy): the room's publisher, or a page
+   * that the bridge served, open on the bridge's own machine, watching a room fed by the
+   * bridge's own source (the privacy switch at the sensor).
    */
   get mayConfigure(): boolean {
-    return this.role === 'publisher' || (this.local && this.room.localSource !== null);
+    return this.role === 'publisher' || (this.from.local && this.from.ownPage && this.room.localSource !== null);
+  }
+
+  /** Where a config from this peer was made, for the rule that privacy is lifted only where it was set, and for the log. */
+  get configPlace(): string {
+    return this.role === 'publisher' ? `the publisher at ${this.from.address || 'an unknown address'}` : "a page on the sensor's computer";
   }
 
   /** Sends the hello describing this peer's role and room. */
@@ -106,9 +123,8 @@ export class Peer {
   /** Starts the close handshake with `code` and `reason`; terminates the socket if the client does not finish it. */
   close(code: number, reason: string): void {
     if (this.closing) return;
+    // A closing peer gets no more frames (sendFrame answers 'closed', which is not counted as dropping).
     this.closing = true;
-    // A closing peer gets no more frames (and is not counted as dropping them).
-    this.room.viewers.delete(this);
     this.ws.close(code, reason);
     setTimeout(() => this.ws.terminate(), CLOSE_GRACE_MS).unref();
   }

@@ -20,8 +20,10 @@ export class Room {
   /** Info of the bridge's own source when it publishes here; a remote publisher may not join then. */
   localSource: (() => RoomSourceInfo) | null = null;
   remoteSource: RoomSourceInfo = { fps: 30, source: '' };
-  /** The per-room flag a publisher sets with `config`. */
+  /** The per-room flag a publisher (or the page at the sensor) sets with `config`. */
   privacyFlag = false;
+  /** Where privacyFlag was switched on (Peer.configPlace): only there can it be switched off. Null while off. */
+  privacyOnBy: string | null = null;
   /** Privacy forced for every room by the bridge (--privacy); a publisher cannot lift it. */
   readonly forcedPrivacy: boolean;
   private seq = 0;

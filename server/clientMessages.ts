@@ -1,4 +1,4 @@
-import { timingSafeEqual } from 'node:crypto';
+import { createHash, timingSafeEqual } from 'node:crypto';
 import type { RawData } from 'ws';
 import { CLOSE_CODES } from '../src/protocol/closeCodes';
 import { decodeClientMessage } from '../src/protocol/decodeClientMessage';
@@ -6,9 +6,11 @@ import type { ClientHello } from '../src/protocol/messages';
 import type { ProtocolErrorCode } from '../src/protocol/protocolErrors';
 import { PROTOCOL_VERSION } from '../src/protocol/protocolLimits';
 import type { RecordedFrame } from '../src/recording/recordingTypes';
+import type { FailedAttempts } from './FailedAttempts';
 import type { Log } from './log';
 import type { Peer, PeerLimits } from './Peer';
 import type { Room } from './Room';
+import type { Rooms } from './Rooms';
 
 /** What the message handler needs from the bridge. */
 export interface ClientMessageContext {
@@ -16,17 +18,24 @@ export interface ClientMessageContext {
   /** Token a publisher must present; undefined means publishing is disabled. */
   publishToken: string | undefined;
   counters: { badMessages: number; closedForBadMessages: number; framesFromPublishers: number };
+  /** Membership changes (a viewer becoming its room's publisher) go through here. */
+  rooms: Rooms;
+  /** Wrong tokens per address: an address with too many is refused without a check for a while. */
+  failedTokens: FailedAttempts;
   /** Sends a publisher's frame through the bridge's pipeline (privacy filter, wire). */
   publish(room: Room, frame: RecordedFrame): void;
   log: Log;
 }
 
-function tokenMatches(expected: string, given: string | undefined): boolean {
+const sha256 = (text: string): Buffer => createHash('sha256').update(text, 'utf8').digest();
+
+/**
+ * Compares the publish token in constant time whatever the lengths: both sides are hashed
+ * first, so neither the bytes nor the length of the token can be learnt from timing.
+ */
+export function tokenMatches(expected: string, given: string | undefined): boolean {
   if (given === undefined) return false;
-  const a = Buffer.from(given, 'utf8');
-  const b = Buffer.from(expected, 'utf8');
-  // Constant time for equal lengths, so the token cannot be guessed byte by byte from timing.
-  return a.length === b.length && timingSafeEqual(a, b);
+  return timingSafeEqual(sha256(given), sha256(expected));
 }
 
 /**
@@ -57,7 +66,15 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
       peer.sendError('TOKEN_REFUSED', 'publishing is disabled: the bridge was started without --publish-token');
       return peer.close(CLOSE_CODES.TOKEN_REFUSED, 'publishing disabled: no publish token configured');
     }
+    const now = Date.now();
+    const waitMs = context.failedTokens.blockedFor(peer.from.address, now);
+    if (waitMs > 0) {
+      peer.sendError('TOKEN_REFUSED', `too many wrong publish tokens from this address; try again in ${Math.ceil(waitMs / 1000)} s`);
+      return peer.close(CLOSE_CODES.TOKEN_REFUSED, 'too many wrong tokens');
+    }
     if (!tokenMatches(context.publishToken, hello.token)) {
+      // The token itself is never logged, right or wrong.
+      if (hello.token !== undefined) context.failedTokens.note(peer.from.address, now);
       peer.sendError('TOKEN_REFUSED', hello.token === undefined ? 'publishing needs the token in hello.token' : 'the publish token is wrong');
       return peer.close(CLOSE_CODES.TOKEN_REFUSED, hello.token === undefined ? 'publish token required' : 'publish token refused');
     }
@@ -65,12 +82,23 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
       peer.sendError('ROOM_BUSY', `room "${room.name}" already has a publisher`);
       return peer.close(CLOSE_CODES.ROOM_BUSY, 'room already has a publisher');
     }
-    room.viewers.delete(peer);
-    room.publisher = peer;
-    room.remoteSource = { fps: hello.fps ?? 30, source: hello.source ?? 'remote publisher' };
-    peer.role = 'publisher';
-    context.log(`publisher joined room "${room.name}"`);
+    context.rooms.promoteToPublisher(peer, { fps: hello.fps ?? 30, source: hello.source ?? 'remote publisher' });
     peer.sendHello();
+  };
+
+  /** Applies a permitted config: privacy that is on is lifted only from where it was switched on; every change is logged. */
+  const changePrivacy = (peer: Peer, privacy: boolean): void => {
+    const room = peer.room;
+    if (privacy === room.privacyFlag) return room.announceConfig();
+    const place = peer.configPlace;
+    if (!privacy && room.privacyOnBy !== null && room.privacyOnBy !== place) {
+      return reject(peer, 'NOT_ALLOWED', `privacy was switched on by ${room.privacyOnBy}; only there can it be switched off`);
+    }
+    room.privacyFlag = privacy;
+    room.privacyOnBy = privacy ? place : null;
+    const origin = peer.from.origin === undefined ? '' : `, page ${peer.from.origin.slice(0, 100)}`;
+    context.log(`${new Date().toISOString()} privacy ${privacy ? 'on' : 'off'} in room "${room.name}" by ${place}${origin}`);
+    room.announceConfig();
   };
 
   return (peer, data, isBinary) => {
@@ -98,10 +126,9 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
         // The sender decides what leaves its machine: the room's publisher, or a page on the
         // bridge's own machine watching the bridge's own source (the privacy switch).
         if (!peer.mayConfigure) {
-          return reject(peer, 'NOT_ALLOWED', "only the room's publisher, or a page on the sensor's own computer, may change its config");
+          return reject(peer, 'NOT_ALLOWED', "only the room's publisher, or a page the bridge served on the sensor's own computer, may change its config");
         }
-        peer.room.privacyFlag = message.privacy;
-        return peer.room.announceConfig();
+        return changePrivacy(peer, message.privacy);
       default: {
         const unreachable: never = message;
         return unreachable;

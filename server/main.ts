@@ -60,6 +60,8 @@ export async function runBridgeCli(argv: readonly string[]): Promise<BridgeHandl
       publishToken: options.publishToken,
       maxViewers: options.maxViewers,
       allowedOrigins: options.allowedOrigins,
+      allowedHosts: options.allowedHosts,
+      allowConnect: options.allowConnect,
       onSourceEnd: options.exitOnEnd ? () => void shutdown('source ended') : undefined,
       log,
     });

@@ -200,13 +200,17 @@ describe('bridge', () => {
     expect(third.messages[0]).toMatchObject({ code: 'SERVER_FULL' });
   });
 
-  it('must accept loopback and same-host origins and refuse other sites', async () => {
-    const b = await start({ allowedOrigins: ['https://studio.example'] });
-    await connectClient(b.socketUrl, { origin: 'http://localhost:5173' });
+  it('must accept its own pages and allowed origins and refuse other sites', async () => {
+    const b = await start({ allowedOrigins: ['https://studio.example', 'http://127.0.0.1:5173'] });
     await connectClient(b.socketUrl, { origin: `http://127.0.0.1:${b.port}` });
+    await connectClient(b.socketUrl, { origin: `http://localhost:${b.port}` });
     await connectClient(b.socketUrl, { origin: 'https://studio.example' });
+    await connectClient(b.socketUrl, { origin: 'http://127.0.0.1:5173' });
     await expect(connectClient(b.socketUrl, { origin: 'https://evil.example' })).rejects.toThrow('HTTP 403');
+    // A loopback page on another port is another web server's page: only --allow-origin admits it.
+    await expect(connectClient(b.socketUrl, { origin: 'http://localhost:5174' })).rejects.toThrow('HTTP 403');
     await expect(connectClient(`ws://127.0.0.1:${b.port}/other`)).rejects.toThrow('HTTP 404');
+    expect(b.stats().refusedOrigins).toBe(2);
   });
 
   it('must survive a raw socket that sends garbage instead of an upgrade', async () => {
@@ -235,7 +239,7 @@ describe('bridge upgrade requests', () => {
     const b = await start();
     const response = await new Promise<string>((resolve) => {
       const socket = connect(b.port, '127.0.0.1', () =>
-        socket.write('GET http://[ HTTP/1.1\r\nHost: x\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n'),
+        socket.write(`GET http://[ HTTP/1.1\r\nHost: 127.0.0.1:${b.port}\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n`),
       );
       let text = '';
       socket.on('data', (data) => (text += data.toString()));

@@ -1,3 +1,4 @@
+import { connect } from 'node:net';
 import { WebSocket, type ClientOptions } from 'ws';
 import type { RecordedFrame, RecordingHeader } from '../../src/recording/recordingTypes';
 import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
@@ -123,4 +124,35 @@ export async function until(condition: () => boolean, timeoutMs = 3000, what = '
     if (Date.now() > deadline) throw new Error(`timed out waiting for ${what}`);
     await delay(10);
   }
+}
+
+/** Sends `request` (raw HTTP text) on a new TCP connection, from `localAddress` when given; resolves with everything received until the server closes or `idleMs` pass without data. */
+export function rawHttp(port: number, request: string, options: { localAddress?: string; idleMs?: number } = {}): Promise<string> {
+  return new Promise((resolve) => {
+    const socket = connect({ port, host: '127.0.0.1', localAddress: options.localAddress }, () => socket.write(request));
+    let text = '';
+    let timer = setTimeout(() => socket.destroy(), options.idleMs ?? 1000);
+    socket.on('data', (data) => {
+      text += data.toString('utf8');
+      clearTimeout(timer);
+      timer = setTimeout(() => socket.destroy(), options.idleMs ?? 1000);
+    });
+    socket.on('error', () => undefined);
+    socket.on('close', () => {
+      clearTimeout(timer);
+      resolve(text);
+    });
+  });
+}
+
+/** The status code and lower-cased headers of a raw HTTP response. */
+export function parseHttpHead(response: string): { status: number; headers: Record<string, string>; body: string } {
+  const [head, ...rest] = response.split('\r\n\r\n');
+  const [statusLine, ...lines] = head.split('\r\n');
+  const headers: Record<string, string> = {};
+  for (const line of lines) {
+    const colon = line.indexOf(':');
+    headers[line.slice(0, colon).trim().toLowerCase()] = line.slice(colon + 1).trim();
+  }
+  return { status: Number(statusLine.split(' ')[1]), headers, body: rest.join('\r\n\r\n') };
 }
