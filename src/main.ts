@@ -11,6 +11,7 @@ import { requireElement } from './app/dom';
 import { FrameStats } from './app/frameStats';
 import { MessageArea } from './app/messageArea';
 import { markMilestone, whenMilestone } from './app/milestones';
+import { watchPolicyViolations } from './app/policyViolations';
 import { PrivacyIndicator } from './app/privacyIndicator';
 import { PrivacyMode } from './app/privacyMode';
 import type { RenderLoop } from './app/renderLoop';
@@ -26,6 +27,7 @@ import { DEFAULT_AVATAR_URL, parseAppOptions } from './app/urlOptions';
 const options = parseAppOptions(location.search);
 const store = new AppStore({ ui: options.ui, overlay: options.overlay, stats: options.stats, mirror: options.mirror, framing: options.framing, privacy: options.privacy, background: options.background });
 const messages = new MessageArea();
+watchPolicyViolations(messages);
 for (const warning of options.warnings) messages.show({ kind: 'warning', title: 'Ignored a URL option', detail: warning, timeoutMs: 15_000 });
 
 // The controls join the page with the avatar's first posed frame, a connection problem or no

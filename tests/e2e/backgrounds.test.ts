@@ -142,6 +142,27 @@ describe('backgrounds and avatars (browser)', () => {
     await waitForValue(async () => (await app.state()).avatar.source, (source) => source === 'my-avatar.glb', 10_000, 'the dropped avatar on screen');
     await waitForVisibility(page, '#drop-zone', false);
     expect(app.problems.pageErrors).toEqual([]);
+    // The dropped file is read from a blob: under the bridge's Content-Security-Policy.
+    expect(app.problems.consoleErrors.filter((line) => /Content Security Policy/i.test(line))).toEqual([]);
+  }, E2E_TEST_TIMEOUT_MS);
+
+  it('must run under the bridge\'s Content-Security-Policy, and name --allow-connect when it blocks an avatar from another site', async () => {
+    const csp = (await (await fetch(new URL('/', session.baseUrl)))).headers.get('content-security-policy');
+    expect(csp).toContain("script-src 'self'");
+    const app = await openApp(session.browser.context, session.baseUrl, '/?avatar=https://models.invalid/ann.glb');
+    try {
+      await app.waitForPose();
+      const text = await waitForText(app.page, '.message[data-kind="error"]:has-text("security policy")', /security policy blocked a request/, 10_000);
+      expect(text).toContain('--allow-connect https://models.invalid');
+      expect((await app.state()).avatar).toMatchObject({ status: 'ready', source: 'avatar.glb' });
+      // The page's own code, its worker, the avatar and the database broke no rule: the only report is the blocked avatar.
+      const reports = app.problems.consoleErrors.filter((line) => /Content Security Policy/i.test(line));
+      expect(reports.length).toBeGreaterThan(0);
+      expect(reports.every((line) => line.includes('models.invalid'))).toBe(true);
+      expect(app.problems.pageErrors).toEqual([]);
+    } finally {
+      await app.page.close();
+    }
   }, E2E_TEST_TIMEOUT_MS);
 });
 
