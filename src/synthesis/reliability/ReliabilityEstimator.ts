@@ -243,6 +243,7 @@ export class ReliabilityEstimator {
       }
     }
     hingeCue(positions, cues.coverage, this.covered, candidate, o.hingeShortening, this.hingeMemory, cues.hinge);
+    this.edgeLengths.calibrate(positions, this.steady, this.proportions.scale, cues.length);
     boneLengthCue(positions, candidate, this.edgeLengths, this.proportions.scale, depth, o.lengthTolerance, o.lengthNoiseSigmas, cues.length);
     for (let e = 0; e < EDGE_COUNT; e++) cues.edge[e] = cues.length[e];
     for (let bone = 0; bone < BONE_COUNT; bone++) {

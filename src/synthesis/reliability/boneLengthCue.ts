@@ -80,17 +80,93 @@ export const EDGE_LEARNING_RATE = 0.05;
 export const EDGE_OUTLIER_FRACTION = 0.1;
 export const EDGE_RESTART_AFTER = 90;
 
-/** Learned edge lengths (metres), one RobustRunningMean slot per edge. */
+/**
+ * Self-calibration: in the person's first seconds each edge's length is measured
+ * from every frame in which both of its joints are tracked and steady (not jumping, not swapped),
+ * whatever the other cues say: a tracker that places its joints its own way (Kinect v1's neck at
+ * the shoulder centre, docs/sensor-profiles.md) has its own lengths, and an edge that failed
+ * against the database's lengths could otherwise never be learned. The median of
+ * CALIBRATION_SAMPLES samples, each within [CALIBRATION_MIN_RATIO, CALIBRATION_MAX_RATIO] of the
+ * canonical length × the person's scale, becomes the length (a failure in fewer than half of the
+ * samples cannot move a median). The band around it stays the database's: widening it by the
+ * calibration's own spread (2 or 3 × 1.4826 × MAD) cost jumps F1 0.87 → 0.83 on held-out NiTE2
+ * recordings and gained nothing on Kinect v1 ones (docs/reliability.md). An edge that then fails
+ * for RECALIBRATE_AFTER frames in a row while its joints are tracked and steady is measured again.
+ */
+export const CALIBRATION_SAMPLES = 45;
+/** Samples after which the calibration's running median stands in for the length. */
+export const CALIBRATION_MIN_SAMPLES = 9;
+export const CALIBRATION_MIN_RATIO = 0.5;
+export const CALIBRATION_MAX_RATIO = 2;
+/** Frames (5 s at 30 fps) of continuous failure of a tracked, steady edge before it is measured again. */
+export const RECALIBRATE_AFTER = 150;
+
+/** Learned edge lengths (metres), one RobustRunningMean slot per edge, started by a self-calibration. */
 export class EdgeLengths {
   readonly estimates = new RobustRunningMean(EDGE_COUNT, { warmUpSamples: EDGE_WARM_UP_SAMPLES, rate: EDGE_LEARNING_RATE, outlierFraction: EDGE_OUTLIER_FRACTION, restartAfter: EDGE_RESTART_AFTER });
+  /** [E] samples collected by the calibration so far (CALIBRATION_SAMPLES once done). */
+  readonly calibrationCount = new Int32Array(EDGE_COUNT);
+  /** [E] running median of the calibration samples, metres (valid from CALIBRATION_MIN_SAMPLES on). */
+  private readonly calibrationMedian = new Float64Array(EDGE_COUNT);
+  private readonly samples = new Float64Array(EDGE_COUNT * CALIBRATION_SAMPLES);
+  private readonly sorted = new Float64Array(CALIBRATION_SAMPLES);
+  private readonly failingRun = new Int32Array(EDGE_COUNT);
 
   reset(): void {
     this.estimates.reset();
+    this.calibrationCount.fill(0);
+    this.calibrationMedian.fill(0);
+    this.failingRun.fill(0);
   }
 
-  /** The learned length of edge e, or the canonical guess for a person of size `scale`. */
+  /** True once edge e's calibration has finished. */
+  calibrated(e: number): boolean {
+    return this.calibrationCount[e] >= CALIBRATION_SAMPLES;
+  }
+
+  /** The learned length of edge e; while calibrating, the running median; else the canonical guess for a person of size `scale`. */
   current(e: number, scale: number): number {
-    return this.estimates.ready[e] === 1 ? this.estimates.values[e] : CANONICAL_EDGE_LENGTHS[e] * scale;
+    if (this.estimates.ready[e] === 1) return this.estimates.values[e];
+    if (this.calibrationCount[e] >= CALIBRATION_MIN_SAMPLES) return this.calibrationMedian[e];
+    return CANONICAL_EDGE_LENGTHS[e] * scale;
+  }
+
+  /** True while edge e's length is not yet this person's (canonical guess or a short calibration): its tolerance is wider. */
+  unlearned(e: number): boolean {
+    return this.estimates.ready[e] !== 1 && !this.calibrated(e);
+  }
+
+  /**
+   * Calibration step, before the cues: adds each edge whose two joints are `steady` (tracked,
+   * not jumping or swapped) to its calibration while it lasts; `failing` [E] is the length
+   * score of the previous frame (≥ 1 = failed), which restarts an edge that keeps failing.
+   */
+  calibrate(positions: Float32Array, steady: Uint8Array, scale: number, failing: Float32Array): void {
+    for (let e = 0; e < EDGE_COUNT; e++) {
+      const a = EDGE_JOINTS[e * 2];
+      const b = EDGE_JOINTS[e * 2 + 1];
+      if (steady[a] !== 1 || steady[b] !== 1) {
+        this.failingRun[e] = 0;
+        continue;
+      }
+      if (this.calibrated(e)) {
+        this.failingRun[e] = failing[e] >= 1 ? this.failingRun[e] + 1 : 0;
+        if (this.failingRun[e] < RECALIBRATE_AFTER) continue;
+        // Persistently failing while tracked: the calibration, not the body, is wrong.
+        this.calibrationCount[e] = 0;
+        this.failingRun[e] = 0;
+        this.estimates.forget(e);
+      }
+      const length = distance(positions, a, b);
+      const guess = CANONICAL_EDGE_LENGTHS[e] * scale;
+      if (!(length >= guess * CALIBRATION_MIN_RATIO && length <= guess * CALIBRATION_MAX_RATIO)) continue;
+      const count = this.calibrationCount[e];
+      this.samples[e * CALIBRATION_SAMPLES + count] = length;
+      this.calibrationCount[e] = count + 1;
+      if (count + 1 >= CALIBRATION_MIN_SAMPLES) this.calibrationMedian[e] = this.median(e, count + 1);
+      // The calibration's median seeds the running estimate, which learns on from reliable frames.
+      if (count + 1 === CALIBRATION_SAMPLES) this.estimates.seed(e, this.calibrationMedian[e]);
+    }
   }
 
   /** Learns from the edges whose two joints are both reliable. */
@@ -99,9 +175,27 @@ export class EdgeLengths {
       const a = EDGE_JOINTS[e * 2];
       const b = EDGE_JOINTS[e * 2 + 1];
       if (reliable[a] !== 1 || reliable[b] !== 1) continue;
-      const guess = CANONICAL_EDGE_LENGTHS[e] * scale;
-      this.estimates.add(e, distance(positions, a, b), guess * (1 - UNLEARNED_TOLERANCE), guess * (1 + UNLEARNED_TOLERANCE));
+      const guess = this.calibrated(e) ? this.calibrationMedian[e] : CANONICAL_EDGE_LENGTHS[e] * scale;
+      const tolerance = this.calibrated(e) ? EDGE_OUTLIER_FRACTION : UNLEARNED_TOLERANCE;
+      this.estimates.add(e, distance(positions, a, b), guess * (1 - tolerance), guess * (1 + tolerance));
     }
+  }
+
+  /** Median of the first `count` calibration samples of edge e (sorted in scratch; nothing allocated). */
+  private median(e: number, count: number): number {
+    const sorted = this.sorted;
+    for (let i = 0; i < count; i++) sorted[i] = this.samples[e * CALIBRATION_SAMPLES + i];
+    // Only the first `count` entries are sorted: an insertion sort, since the typed array's sort would take all of it.
+    for (let i = 1; i < count; i++) {
+      const value = sorted[i];
+      let k = i - 1;
+      while (k >= 0 && sorted[k] > value) {
+        sorted[k + 1] = sorted[k];
+        k--;
+      }
+      sorted[k + 1] = value;
+    }
+    return count % 2 === 1 ? sorted[(count - 1) >> 1] : (sorted[count / 2 - 1] + sorted[count / 2]) / 2;
   }
 }
 
@@ -124,15 +218,13 @@ export function boneLengthCue(
   outScore: Float32Array,
 ): void {
   const noise = noiseSigmas * jointNoiseSigma(depth);
-  const learned = lengths.estimates;
   for (let e = 0; e < EDGE_COUNT; e++) {
     outScore[e] = 0;
     const a = EDGE_JOINTS[e * 2];
     const b = EDGE_JOINTS[e * 2 + 1];
     if (candidate[a] !== 1 || candidate[b] !== 1) continue;
-    const ready = learned.ready[e] === 1;
-    const expected = ready ? learned.values[e] : CANONICAL_EDGE_LENGTHS[e] * scale;
-    const extra = ready ? 0 : UNLEARNED_TOLERANCE;
+    const expected = lengths.current(e, scale);
+    const extra = lengths.unlearned(e) ? UNLEARNED_TOLERANCE : 0;
     const tolerance = (relativeTolerance + extra) * expected + noise;
     const length = distance(positions, a, b);
     const low = expected * (1 - EDGE_BAND[e * 2]);

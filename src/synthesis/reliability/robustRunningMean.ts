@@ -46,6 +46,21 @@ export class RobustRunningMean {
     this.rejections.fill(0);
   }
 
+  /** Starts slot `slot` warmed up at `value` (a calibration measured it). */
+  seed(slot: number, value: number): void {
+    this.values[slot] = value;
+    this.ready[slot] = 1;
+    this.count[slot] = 0;
+    this.rejections[slot] = 0;
+  }
+
+  /** Forgets slot `slot`: it warms up again. */
+  forget(slot: number): void {
+    this.ready[slot] = 0;
+    this.count[slot] = 0;
+    this.rejections[slot] = 0;
+  }
+
   /**
    * Adds one sample to slot `slot`; samples outside [min, max] are ignored during the warm-up.
    * Returns true when the slot's estimate changed.

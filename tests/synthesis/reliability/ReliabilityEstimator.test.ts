@@ -4,6 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../../../src/skeleton/sensorJoints';
 import { importBvh } from '../../../src/motion/bvhImport';
 import { simulateRecording } from '../../../src/simulation/simulateRecording';
+import { CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS } from '../../../src/synthesis/reliability/boneLengthCue';
 import { ReliabilityEstimator } from '../../../src/synthesis/reliability/ReliabilityEstimator';
 import { TRACKING_INFERRED, TRACKING_UNUSABLE } from '../../../src/synthesis/reliability/trackingCue';
 import { createSensorFrame, sensorFrameFromUser } from '../../../src/synthesis/sensorFrame';
@@ -12,6 +13,7 @@ import { frameOf, jitter, observe, sensorJoints, setRotation, shippedDatabase, s
 
 const J = SENSOR_INDEX;
 const DT = 1 / 30;
+const TORSO_NECK = Array.from({ length: EDGE_COUNT }, (_, e) => e).find((e) => EDGE_JOINTS[e * 2] === J.torso && EDGE_JOINTS[e * 2 + 1] === J.neck)!;
 
 /** Runs `frames` frames of a standing person through a fresh estimator; returns it. */
 function warmedUp(frames = 40): { estimator: ReliabilityEstimator; standing: Float32Array } {
@@ -123,6 +125,38 @@ describe('ReliabilityEstimator', () => {
     }
     expect(continuityFailures).toBe(0);
     expect(handRejections / handFrames).toBeLessThan(0.02);
+  });
+
+  it('must accept every joint of a tracker whose torso sits lower on the spine than the database\'s (self-calibration)', () => {
+    // Kinect v1 style: the torso joint well below the chest, so torso→neck is 60 % longer than the
+    // database's neck→torso (as Kinect v1 puts it, docs/sensor-profiles.md); a fixed band would fail the trunk every frame.
+    const bvh = readFileSync(resolve(__dirname, '../../../../shared/mocap/cmu/14_25.bvh'), 'utf8');
+    const { clip } = importBvh(bvh, { name: '14_25', fps: 30 });
+    const recording = simulateRecording(clip, { scenario: 'clean', seed: 4, startSeconds: 2, durationSeconds: 12, distanceMetres: 2.5 });
+    const estimator = new ReliabilityEstimator(shippedDatabase());
+    const frame = createSensorFrame();
+    const observation = createCanonicalObservation();
+    const rejected = new Array(SENSOR_JOINT_COUNT).fill(0);
+    let judged = 0;
+    let edgeOverCanonical = 0;
+    for (const [index, recorded] of recording.frames.entries()) {
+      sensorFrameFromUser(recorded.users[0], frame);
+      for (let c = 0; c < 3; c++) {
+        const neck = frame.positions[J.neck * 3 + c];
+        frame.positions[J.torso * 3 + c] = neck + (frame.positions[J.torso * 3 + c] - neck) * 1.6;
+      }
+      const reliable = estimator.update(frame, observe(frame, observation), DT);
+      const trunk = Math.hypot(...[0, 1, 2].map((c) => frame.positions[J.torso * 3 + c] - frame.positions[J.neck * 3 + c]) as [number, number, number]) / 1000;
+      if (trunk > CANONICAL_EDGE_LENGTHS[TORSO_NECK] * 1.5) edgeOverCanonical++;
+      // The first two seconds calibrate.
+      if (index < 60) continue;
+      judged++;
+      for (let j = 0; j < SENSOR_JOINT_COUNT; j++) if (reliable[j] === 0) rejected[j]++;
+    }
+    // The edge is beyond what the canonical guess tolerates (10 % + 30 %) in nearly every frame ...
+    expect(edgeOverCanonical / recording.frames.length).toBeGreaterThan(0.9);
+    // ... and yet no joint is rejected in more than 2 % of the frames after the calibration.
+    expect(Math.max(...rejected) / judged).toBeLessThan(0.02);
   });
 
   it('must start over on reset and not modify its inputs', () => {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SENSOR_INDEX } from '../../../src/skeleton/sensorJoints';
-import { boneLengthCue, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EDGE_WARM_UP_SAMPLES, EdgeLengths } from '../../../src/synthesis/reliability/boneLengthCue';
+import { boneLengthCue, CALIBRATION_MIN_SAMPLES, CALIBRATION_SAMPLES, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EDGE_WARM_UP_SAMPLES, EdgeLengths, RECALIBRATE_AFTER } from '../../../src/synthesis/reliability/boneLengthCue';
 
 const J = SENSOR_INDEX;
 const FOREARM = (() => {
@@ -45,5 +45,44 @@ describe('boneLengthCue', () => {
     candidate[J.leftHand] = 0;
     boneLengthCue(withForearm(1), candidate, lengths, 1, 2, 0.1, 3, score);
     expect(score[FOREARM]).toBe(0);
+  });
+
+  it('must calibrate an edge to this person\'s length from tracked frames, robust to a minority of bad samples', () => {
+    const lengths = new EdgeLengths();
+    const steady = new Uint8Array(15).fill(1);
+    const noFailure = new Float32Array(EDGE_COUNT);
+    const canonical = CANONICAL_EDGE_LENGTHS[FOREARM];
+    // 1.5 × canonical: far outside the canonical guess's tolerance; a fifth of the samples glitched long.
+    for (let f = 0; f < CALIBRATION_SAMPLES; f++) lengths.calibrate(withForearm(f % 5 === 0 ? canonical * 1.9 : canonical * 1.5), steady, 1, noFailure);
+    expect(lengths.calibrated(FOREARM)).toBe(true);
+    expect(lengths.current(FOREARM, 1)).toBeCloseTo(canonical * 1.5, 6);
+    const score = new Float32Array(EDGE_COUNT);
+    const candidate = new Uint8Array(15).fill(1);
+    boneLengthCue(withForearm(canonical * 1.5), candidate, lengths, 1, 2, 0.1, 3, score);
+    expect(score[FOREARM]).toBe(0);
+    boneLengthCue(withForearm(canonical * 1.9), candidate, lengths, 1, 2, 0.1, 3, score);
+    expect(score[FOREARM]).toBeGreaterThan(1);
+  });
+
+  it('must use the running median while calibrating, ignore joints that are not steady, and measure again an edge that keeps failing', () => {
+    const lengths = new EdgeLengths();
+    const steady = new Uint8Array(15).fill(1);
+    const failing = new Float32Array(EDGE_COUNT);
+    const canonical = CANONICAL_EDGE_LENGTHS[FOREARM];
+    steady[J.leftHand] = 0;
+    for (let f = 0; f < CALIBRATION_SAMPLES; f++) lengths.calibrate(withForearm(canonical * 1.5), steady, 1, failing);
+    expect(lengths.calibrationCount[FOREARM]).toBe(0);
+    steady[J.leftHand] = 1;
+    for (let f = 0; f < CALIBRATION_MIN_SAMPLES; f++) lengths.calibrate(withForearm(canonical * 1.4), steady, 1, failing);
+    expect(lengths.unlearned(FOREARM)).toBe(true);
+    expect(lengths.current(FOREARM, 1)).toBeCloseTo(canonical * 1.4, 6);
+    for (let f = CALIBRATION_MIN_SAMPLES; f < CALIBRATION_SAMPLES; f++) lengths.calibrate(withForearm(canonical * 1.4), steady, 1, failing);
+    expect(lengths.unlearned(FOREARM)).toBe(false);
+    // The person is in fact 1.2 × canonical (the calibration saw a bad take): after 5 s of failures it starts again.
+    failing[FOREARM] = 2;
+    for (let f = 0; f < RECALIBRATE_AFTER; f++) lengths.calibrate(withForearm(canonical * 1.2), steady, 1, failing);
+    failing[FOREARM] = 0;
+    for (let f = 0; f < CALIBRATION_SAMPLES; f++) lengths.calibrate(withForearm(canonical * 1.2), steady, 1, failing);
+    expect(lengths.current(FOREARM, 1)).toBeCloseTo(canonical * 1.2, 6);
   });
 });
