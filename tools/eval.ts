@@ -1,10 +1,12 @@
 /**
- * npm run eval -- [--json] [--database FILE] RECORDING.skel.jsonl [MORE.skel.jsonl ...]
+ * npm run eval -- [--json] [--without-truth] [--database FILE] RECORDING.skel.jsonl [MORE.skel.jsonl ...]
  * Runs each recording (with truth) frame by frame through the synthesis pipeline the browser
  * worker runs, and through the raw, hold and rest baselines, and scores them against truth
- * (../shared/spec/evaluation.md; docs/evaluation.md explains the numbers). With --json, one
- * JSON object on stdout and nothing else; progress goes to stderr. Exit 0 when every recording
- * was scored; exit 2 with one line naming the file (and line) otherwise.
+ * (../shared/spec/evaluation.md; docs/evaluation.md explains the numbers). --without-truth also
+ * accepts recordings without truth (real takes): their truth-based fields are null, and every
+ * method gets rejected_by_joint, longest_rejection_s, sensor_deviation_mm and input_jitter.
+ * With --json, one JSON object on stdout and nothing else; progress goes to stderr. Exit 0 when
+ * every recording was scored; exit 2 with one line naming the file (and line) otherwise.
  */
 import { runEvaluationCommand } from '../src/evaluation/evaluationCommand';
 import { DEFAULT_DATABASE } from './repoPaths';

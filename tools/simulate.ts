@@ -1,9 +1,10 @@
 /**
  * npm run simulate -- --bvh CLIP.bvh --scenario NAME --seed N --out FILE.skel.jsonl
- *                     [--start SECONDS] [--duration SECONDS] [--distance METRES] [--rate FACTOR]
- *                     [--no-truth] [--fps-override FPS]
- * Turns a motion-capture clip into what a Kinect + NiTE2 would report (skeleton-recording v1),
- * with ground truth unless --no-truth. Deterministic: the same command gives the same bytes.
+ *                     [--profile nite2|kinect1|kinect2|azure|webcam] [--start SECONDS] [--duration SECONDS]
+ *                     [--distance METRES] [--rate FACTOR] [--no-truth] [--fps-override FPS]
+ * Turns a motion-capture clip into what a Kinect + NiTE2 (or the tracker of another sensor
+ * profile, docs/sensor-profiles.md) would report (skeleton-recording v1), with ground truth
+ * unless --no-truth. Deterministic: the same command gives the same bytes.
  * Bad input exits with status 2 and one line saying what is wrong.
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';

@@ -4,12 +4,15 @@ import { CodedError } from '../errors/CodedError';
  * Stable codes of evaluation failures (besides RecordingError for a recording that does not
  * follow the format, and SegmentDatabaseError for a bad database). Callers branch on `code`.
  *
- *   NO_TRUTH          a frame's first user has no `truth` (the recording cannot be scored)
+ *   NO_TRUTH          a frame's first user has no `truth` (the recording cannot be scored; with
+ *                     --without-truth only when earlier frames had truth)
+ *   PARTIAL_TRUTH     with --without-truth: a recording without truth in its first scored frame has
+ *                     it in a later one (a recording has truth in every frame or in none)
  *   NO_SCORED_FRAMES  the recording has no frame with a user to score
  *   BAD_ARGUMENT      the command line is wrong (unknown option, no recording given)
  *   BAD_DATABASE      the --database file cannot be read
  */
-export type EvaluationErrorCode = 'NO_TRUTH' | 'NO_SCORED_FRAMES' | 'BAD_ARGUMENT' | 'BAD_DATABASE';
+export type EvaluationErrorCode = 'NO_TRUTH' | 'PARTIAL_TRUTH' | 'NO_SCORED_FRAMES' | 'BAD_ARGUMENT' | 'BAD_DATABASE';
 
 /** An evaluation that cannot go on; the message names the file and, where known, the line. */
 export class EvaluationError extends CodedError<EvaluationErrorCode> {

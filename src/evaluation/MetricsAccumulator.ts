@@ -1,10 +1,12 @@
 import { LOWER_BODY_JOINTS, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
+import type { TakeMetrics } from './TakeMetricsAccumulator';
 
 /**
  * The metrics object of docs/evaluation.md (../shared/spec/evaluation.md), field names as
- * there. Every field is present; a field that cannot be computed is null.
+ * there. Every field is present; a field that cannot be computed is null. The TakeMetrics
+ * fields are there only in a `--without-truth` run (TakeMetricsAccumulator computes them).
  */
-export interface MethodMetrics {
+export interface MethodMetrics extends Partial<TakeMetrics> {
   mpjpe_mm: number | null;
   mpjpe_filled_mm: number | null;
   mpjpe_corrupt_mm: number | null;
@@ -30,6 +32,10 @@ const LOWER: Uint8Array = Uint8Array.from({ length: SENSOR_JOINT_COUNT }, (_, j)
  * truth.corrupt), `candidate` (present with pc > 0) and `rejected` (the method did not take it
  * from the sensor). Jitter needs the three previous frames of the same recording: the caller
  * keeps them (JitterHistory) and passes the third differences here.
+ *
+ * A frame of a recording without truth (`--without-truth`) comes with `truth` null: it counts
+ * for rejected_rate and jitter only, and a method scored on such frames alone has every
+ * truth-based field null, `detect` included.
  */
 export class MetricsAccumulator {
   private errorSum = 0;
@@ -41,8 +47,11 @@ export class MetricsAccumulator {
   private lowerSum = 0;
   private lowerCount = 0;
   private jitterSum = 0;
-  private truthJitterSum = 0;
   private jitterCount = 0;
+  private truthJitterSum = 0;
+  private truthJitterCount = 0;
+  private framesWithTruth = 0;
+  private framesWithoutTruth = 0;
   private truePositives = 0;
   private falsePositives = 0;
   private falseNegatives = 0;
@@ -56,8 +65,18 @@ export class MetricsAccumulator {
    */
   constructor(private readonly rejects: boolean) {}
 
-  /** Adds one scored frame. */
-  addFrame(predicted: ArrayLike<number>, truth: ArrayLike<number>, unusable: Uint8Array, corrupt: Uint8Array, candidate: Uint8Array, rejected: Uint8Array): void {
+  /** Adds one scored frame; `truth` null for a frame without truth (then `corrupt` is not read). */
+  addFrame(predicted: ArrayLike<number>, truth: ArrayLike<number> | null, unusable: Uint8Array, corrupt: Uint8Array, candidate: Uint8Array, rejected: Uint8Array): void {
+    if (truth === null) {
+      this.framesWithoutTruth++;
+      for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+        if (candidate[j] === 0) continue;
+        this.candidates++;
+        if (rejected[j] === 1) this.rejectedCount++;
+      }
+      return;
+    }
+    this.framesWithTruth++;
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
       const p = j * 3;
       const error = Math.hypot(predicted[p] - truth[p], predicted[p + 1] - truth[p + 1], predicted[p + 2] - truth[p + 2]);
@@ -88,11 +107,13 @@ export class MetricsAccumulator {
     }
   }
 
-  /** Adds the jitter of one frame: sums over the 15 joints of |Δ³p|·fps³ (m/s³), predicted and truth. */
-  addJitter(predictedSum: number, truthSum: number): void {
+  /** Adds the jitter of one frame: sums over the 15 joints of |Δ³p|·fps³ (m/s³), predicted and truth (null without truth). */
+  addJitter(predictedSum: number, truthSum: number | null): void {
     this.jitterSum += predictedSum;
-    this.truthJitterSum += truthSum;
     this.jitterCount += SENSOR_JOINT_COUNT;
+    if (truthSum === null) return;
+    this.truthJitterSum += truthSum;
+    this.truthJitterCount += SENSOR_JOINT_COUNT;
   }
 
   /** Adds the wall time (ms) of one frame of the method's work. */
@@ -111,8 +132,11 @@ export class MetricsAccumulator {
     this.lowerSum += other.lowerSum;
     this.lowerCount += other.lowerCount;
     this.jitterSum += other.jitterSum;
-    this.truthJitterSum += other.truthJitterSum;
     this.jitterCount += other.jitterCount;
+    this.truthJitterSum += other.truthJitterSum;
+    this.truthJitterCount += other.truthJitterCount;
+    this.framesWithTruth += other.framesWithTruth;
+    this.framesWithoutTruth += other.framesWithoutTruth;
     this.truePositives += other.truePositives;
     this.falsePositives += other.falsePositives;
     this.falseNegatives += other.falseNegatives;
@@ -125,7 +149,9 @@ export class MetricsAccumulator {
   toJson(): MethodMetrics {
     const mean = (sum: number, count: number, digits: number): number | null => (count > 0 ? round(sum / count, digits) : null);
     let detect: MethodMetrics['detect'] = null;
-    if (this.rejects) {
+    // Detection is scored against truth.corrupt: nothing to say about frames that have no truth.
+    const onlyWithoutTruth = this.framesWithTruth === 0 && this.framesWithoutTruth > 0;
+    if (this.rejects && !onlyWithoutTruth) {
       const predictedPositive = this.truePositives + this.falsePositives;
       const positive = this.truePositives + this.falseNegatives;
       const precision = predictedPositive > 0 ? this.truePositives / predictedPositive : null;
@@ -140,7 +166,7 @@ export class MetricsAccumulator {
       mpjpe_corrupt_mm: mean(this.corruptSum, this.corruptCount, 2),
       mpjpe_lower_mm: mean(this.lowerSum, this.lowerCount, 2),
       jitter: mean(this.jitterSum, this.jitterCount, 2),
-      truth_jitter: mean(this.truthJitterSum, this.jitterCount, 2),
+      truth_jitter: mean(this.truthJitterSum, this.truthJitterCount, 2),
       detect,
       rejected_rate: this.candidates > 0 ? round(this.rejectedCount / this.candidates, 5) : null,
       ms_per_frame: { median: roundOrNull(percentile(sorted, 0.5), 4), p99: roundOrNull(percentile(sorted, 0.99), 4) },

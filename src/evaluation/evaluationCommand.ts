@@ -5,7 +5,7 @@ import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { RecordingError } from '../recording/RecordingError';
 import type { FillerKind, PipelineOptions } from '../synthesis/SynthesisPipeline';
 import { EvaluationError } from './EvaluationError';
-import { EvaluationRun, type RecordingResult } from './evaluateRecording';
+import { EvaluationRun, type EvaluationSettings, type RecordingResult } from './evaluateRecording';
 import { buildReport, formatReport, type EvaluationReport } from './evaluationReport';
 
 /** Where the command writes (process.stdout/stderr in the CLI, buffers in tests). */
@@ -14,7 +14,7 @@ export interface CommandIo {
   stderr(text: string): void;
 }
 
-export const EVAL_USAGE = 'usage: npm run eval -- [--json] [--database FILE] [--filler segments|hold] RECORDING.skel.jsonl [MORE.skel.jsonl ...]';
+export const EVAL_USAGE = 'usage: npm run eval -- [--json] [--without-truth] [--database FILE] [--filler segments|hold] RECORDING.skel.jsonl [MORE.skel.jsonl ...]';
 
 /** What the synthesis method is, for the report's `note`. */
 export const FILLER_NOTES: Readonly<Record<FillerKind, string>> = Object.freeze({
@@ -24,6 +24,8 @@ export const FILLER_NOTES: Readonly<Record<FillerKind, string>> = Object.freeze(
 
 export interface ParsedEvalArgs {
   json: boolean;
+  /** Accept recordings without truth (real takes) and add the take fields to every method. */
+  withoutTruth: boolean;
   database: string | null;
   filler: FillerKind;
   files: string[];
@@ -31,12 +33,14 @@ export interface ParsedEvalArgs {
 
 /** Parses the command line. Throws EvaluationError (BAD_ARGUMENT). */
 export function parseEvalArgs(args: readonly string[]): ParsedEvalArgs | 'help' {
-  const parsed: ParsedEvalArgs = { json: false, database: null, filler: 'segments', files: [] };
+  const parsed: ParsedEvalArgs = { json: false, withoutTruth: false, database: null, filler: 'segments', files: [] };
   for (let i = 0; i < args.length; i++) {
     const arg = args[i];
     if (arg === '--help' || arg === '-h') return 'help';
     if (arg === '--json') {
       parsed.json = true;
+    } else if (arg === '--without-truth') {
+      parsed.withoutTruth = true;
     } else if (arg === '--database' || arg.startsWith('--database=')) {
       const value = arg === '--database' ? args[++i] : arg.slice('--database='.length);
       if (!value) throw new EvaluationError('BAD_ARGUMENT', `--database needs a file, e.g. --database public/segments.bin; ${EVAL_USAGE}`);
@@ -72,13 +76,25 @@ export async function loadDatabase(file: string): Promise<SegmentDatabase> {
 }
 
 /** Scores recordings with one database; progress lines go to `log`. */
-export async function evaluateFiles(files: readonly string[], database: SegmentDatabase, filler: FillerKind, log: (line: string) => void): Promise<EvaluationReport> {
-  return (await evaluateFilesWithTimes(files, database, { filler }, log)).report;
+export async function evaluateFiles(
+  files: readonly string[],
+  database: SegmentDatabase,
+  filler: FillerKind,
+  log: (line: string) => void,
+  settings: EvaluationSettings = { withoutTruth: false },
+): Promise<EvaluationReport> {
+  return (await evaluateFilesWithTimes(files, database, { filler }, log, settings)).report;
 }
 
 /** evaluateFiles with any pipeline options, plus the reliability stage's time per frame (ms) of every frame. */
-export async function evaluateFilesWithTimes(files: readonly string[], database: SegmentDatabase, options: Partial<PipelineOptions>, log: (line: string) => void): Promise<{ report: EvaluationReport; reliabilityTimes: number[] }> {
-  const run = new EvaluationRun(database, options);
+export async function evaluateFilesWithTimes(
+  files: readonly string[],
+  database: SegmentDatabase,
+  options: Partial<PipelineOptions>,
+  log: (line: string) => void,
+  settings: EvaluationSettings = { withoutTruth: false },
+): Promise<{ report: EvaluationReport; reliabilityTimes: number[] }> {
+  const run = new EvaluationRun(database, options, settings);
   const results: RecordingResult[] = [];
   for (const file of files) {
     log(`eval: ${file}`);
@@ -105,7 +121,7 @@ export async function runEvaluationCommand(args: readonly string[], io: CommandI
     }
     const databaseFile = parsed.database ?? defaults.database;
     const database = await loadDatabase(databaseFile);
-    const report = await evaluateFiles(parsed.files, database, parsed.filler, (line) => io.stderr(line + '\n'));
+    const report = await evaluateFiles(parsed.files, database, parsed.filler, (line) => io.stderr(line + '\n'), { withoutTruth: parsed.withoutTruth });
     io.stdout(parsed.json ? JSON.stringify(report) + '\n' : formatReport(report));
     return 0;
   } catch (error) {

@@ -6,6 +6,7 @@ import { join, resolve } from 'node:path';
 import { promisify } from 'node:util';
 import { importBvh } from '../motion/bvhImport';
 import { formatSimulatedRecording } from '../simulation/formatSimulatedRecording';
+import { DEFAULT_SENSOR_PROFILE, type SensorProfileName } from '../simulation/sensorProfiles';
 import { simulateRecording } from '../simulation/simulateRecording';
 import type { FillerKind } from '../synthesis/SynthesisPipeline';
 import type { ReliabilityOptions } from '../synthesis/reliability/reliabilityOptions';
@@ -15,9 +16,12 @@ import type { EvaluationReport } from './evaluationReport';
 
 /**
  * The held-out evaluation (`npm run eval:heldout`): the clips of people left out of the
- * evaluation database, simulated in every failure scenario with fixed seeds, scored by the
- * evaluation. Everything generated is cached under the cache folder, keyed by a hash of its
- * inputs (the BVH files, the database and simulator sources), so a second run only evaluates.
+ * evaluation database, simulated in every failure scenario with fixed seeds, for one or more
+ * sensor profiles, scored by the evaluation. Every profile uses the same seeds, so the same
+ * person, placement, noise and failures appear in each: the profiles differ only in where the
+ * tracker puts the joints and what it reports. Everything generated is cached under the cache
+ * folder, keyed by a hash of its inputs (the BVH files, the database and simulator sources), so
+ * a second run only evaluates.
  */
 
 /** Clips held out of the evaluation database (never in it; the eval-* fixtures come from them). */
@@ -33,12 +37,19 @@ export function heldOutSeed(scenarioIndex: number, clipIndex: number, base = HEL
   return base + 10 * scenarioIndex + clipIndex;
 }
 
-/** What to run: which scenarios, which seeds, which pipeline. */
+/** What to run: which scenarios, which seeds, which sensor profiles, which pipeline. */
 export interface HeldOutSettings {
   readonly filler: FillerKind;
   readonly reliability: Partial<ReliabilityOptions>;
   readonly seedBase: number;
   readonly scenarios: readonly string[];
+  /** Sensor profiles, in report order (default: nite2 alone, the report as it always was). */
+  readonly profiles?: readonly SensorProfileName[];
+  /**
+   * Simulate the recordings without truth and evaluate them as real takes (`eval --without-truth`):
+   * every truth-based field is null, the take fields (rejected_by_joint, …) are filled.
+   */
+  readonly withoutTruth?: boolean;
 }
 
 export interface HeldOutPaths {
@@ -50,11 +61,17 @@ export interface HeldOutPaths {
   readonly cacheFolder: string;
 }
 
-export interface HeldOutResult {
-  readonly database: string;
+/** The reports of one sensor profile. */
+export interface HeldOutProfileResult {
   readonly scenarios: Record<string, EvaluationReport>;
   /** Per scenario: the reliability stage alone (toCanonical + ReliabilityEstimator), ms per frame. */
   readonly reliabilityMs: Record<string, { median: number | null; p99: number | null }>;
+}
+
+export interface HeldOutResult {
+  readonly database: string;
+  /** Per sensor profile, in the order of the settings. */
+  readonly profiles: Partial<Record<SensorProfileName, HeldOutProfileResult>>;
 }
 
 const run = promisify(execFile);
@@ -104,22 +121,43 @@ export async function heldOutDatabase(paths: HeldOutPaths, key: string, log: (li
   return file;
 }
 
-/** Simulates (or reuses) every held-out clip in one scenario; returns the recording paths. */
-export async function heldOutRecordings(paths: HeldOutPaths, key: string, scenario: string, seedBase: number, log: (line: string) => void): Promise<string[]> {
+/** Which recordings of a scenario: the sensor profile, and whether they carry truth. */
+export interface HeldOutRecordingKind {
+  readonly profile: SensorProfileName;
+  readonly includeTruth: boolean;
+}
+
+const NITE2_WITH_TRUTH: HeldOutRecordingKind = Object.freeze({ profile: DEFAULT_SENSOR_PROFILE, includeTruth: true });
+
+/**
+ * Simulates (or reuses) every held-out clip in one scenario; returns the recording paths. The
+ * NiTE2 recordings with truth keep the names they always had (`clean-29_03-1000.skel.jsonl`);
+ * other profiles are prefixed (`kinect1-clean-…`), recordings without truth end in `-notruth`.
+ */
+export async function heldOutRecordings(
+  paths: HeldOutPaths,
+  key: string,
+  scenario: string,
+  seedBase: number,
+  log: (line: string) => void,
+  kind: HeldOutRecordingKind = NITE2_WITH_TRUTH,
+): Promise<string[]> {
   const scenarioIndex = HELD_OUT_SCENARIOS.indexOf(scenario);
   const folder = join(paths.cacheFolder, `heldout-${key}`);
   await mkdir(folder, { recursive: true });
+  const prefix = kind.profile === DEFAULT_SENSOR_PROFILE ? '' : `${kind.profile}-`;
+  const suffix = kind.includeTruth ? '' : '-notruth';
   const files: string[] = [];
   for (let c = 0; c < HELD_OUT_CLIPS.length; c++) {
     const clipName = HELD_OUT_CLIPS[c];
     const seed = heldOutSeed(scenarioIndex, c, seedBase);
-    const file = join(folder, `${scenario}-${clipName}-${seed}.skel.jsonl`);
+    const file = join(folder, `${prefix}${scenario}-${clipName}-${seed}${suffix}.skel.jsonl`);
     files.push(file);
     if (existsSync(file)) continue;
-    log(`eval:heldout: simulating ${clipName} (${scenario}, seed ${seed})`);
+    log(`eval:heldout: simulating ${clipName} (${kind.profile}, ${scenario}, seed ${seed}${kind.includeTruth ? '' : ', no truth'})`);
     const { clip } = importBvh(await readFile(join(paths.bvhFolder, `${clipName}.bvh`), 'utf8'), { name: clipName, fps: 30 });
     const seconds = Math.min(HELD_OUT_SECONDS, (clip.frames - 1) / clip.fps);
-    const recording = simulateRecording(clip, { scenario, seed, durationSeconds: seconds, clipName });
+    const recording = simulateRecording(clip, { scenario, profile: kind.profile, seed, durationSeconds: seconds, clipName, includeTruth: kind.includeTruth });
     await writeAtomically(file, formatSimulatedRecording(recording));
   }
   return files;
@@ -131,15 +169,20 @@ export async function runHeldOut(paths: HeldOutPaths, settings: HeldOutSettings,
   const key = await inputsHash(paths);
   const databaseFile = await heldOutDatabase(paths, key, log);
   const database = await loadDatabase(databaseFile);
-  const scenarios: Record<string, EvaluationReport> = {};
-  const reliabilityMs: Record<string, { median: number | null; p99: number | null }> = {};
-  for (const scenario of settings.scenarios) {
-    const files = await heldOutRecordings(paths, key, scenario, settings.seedBase, log);
-    const { report, reliabilityTimes } = await evaluateFilesWithTimes(files, database, { filler: settings.filler, reliability: settings.reliability }, log);
-    scenarios[scenario] = report;
-    const sorted = Float64Array.from(reliabilityTimes).sort();
-    const round = (value: number | null) => (value === null ? null : Number(value.toFixed(4)));
-    reliabilityMs[scenario] = { median: round(percentile(sorted, 0.5)), p99: round(percentile(sorted, 0.99)) };
+  const withoutTruth = settings.withoutTruth ?? false;
+  const profiles: Partial<Record<SensorProfileName, HeldOutProfileResult>> = {};
+  for (const profile of settings.profiles ?? [DEFAULT_SENSOR_PROFILE]) {
+    const scenarios: Record<string, EvaluationReport> = {};
+    const reliabilityMs: Record<string, { median: number | null; p99: number | null }> = {};
+    for (const scenario of settings.scenarios) {
+      const files = await heldOutRecordings(paths, key, scenario, settings.seedBase, log, { profile, includeTruth: !withoutTruth });
+      const { report, reliabilityTimes } = await evaluateFilesWithTimes(files, database, { filler: settings.filler, reliability: settings.reliability }, log, { withoutTruth });
+      scenarios[scenario] = report;
+      const sorted = Float64Array.from(reliabilityTimes).sort();
+      const round = (value: number | null) => (value === null ? null : Number(value.toFixed(4)));
+      reliabilityMs[scenario] = { median: round(percentile(sorted, 0.5)), p99: round(percentile(sorted, 0.99)) };
+    }
+    profiles[profile] = { scenarios, reliabilityMs };
   }
-  return { database: databaseFile, scenarios, reliabilityMs };
+  return { database: databaseFile, profiles };
 }

@@ -1,4 +1,4 @@
-import type { EvaluationReport } from './evaluationReport';
+import { worstJoint, type EvaluationReport } from './evaluationReport';
 
 function cell(value: number | null | undefined, digits: number, width: number): string {
   return (value === null || value === undefined ? '–' : value.toFixed(digits)).padStart(width);
@@ -53,4 +53,75 @@ export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>, 
     ].join(' ');
   });
   return [header, ...rows].join('\n') + '\n';
+}
+
+/**
+ * The per-scenario table of a held-out run without truth (`--without-truth`): the synthesis
+ * method's rejected rate, its worst joint (highest rejected_by_joint), the longest rejection,
+ * the sensor deviation, and its jitter beside the input's.
+ */
+export function formatHeldOutTakeTable(scenarios: Record<string, EvaluationReport>): string {
+  const header = [
+    'scenario'.padEnd(15),
+    'frames'.padStart(6),
+    'rejected'.padStart(8),
+    'worst joint'.padStart(14),
+    'rate'.padStart(7),
+    'longest s'.padStart(9),
+    'sensor dev mm'.padStart(13),
+    'jitter synth'.padStart(12),
+    'input'.padStart(7),
+  ].join(' ');
+  const rows = Object.entries(scenarios).map(([name, report]) => {
+    const synthesis = report.methods.synthesis;
+    const worst = worstJoint(synthesis);
+    return [
+      name.padEnd(15),
+      String(report.frames).padStart(6),
+      cell(synthesis.rejected_rate, 4, 8),
+      (worst?.joint ?? '–').padStart(14),
+      cell(worst?.rate, 4, 7),
+      cell(synthesis.longest_rejection_s, 3, 9),
+      cell(synthesis.sensor_deviation_mm, 1, 13),
+      cell(synthesis.jitter, 1, 12),
+      cell(synthesis.input_jitter, 1, 7),
+    ].join(' ');
+  });
+  return [header, ...rows].join('\n') + '\n';
+}
+
+/**
+ * One row per profile and scenario with the figures the fidelity targets are stated in:
+ * with truth, mpjpe of synthesis against raw and jitter against truth jitter (as ratios) and
+ * the rejected rate; without truth, the worst joint's rejected rate, the longest rejection and
+ * the sensor deviation.
+ */
+export function formatProfileSummary(profiles: Record<string, Record<string, EvaluationReport>>, withoutTruth: boolean): string {
+  const header = withoutTruth
+    ? ['profile'.padEnd(8), 'scenario'.padEnd(15), 'rejected'.padStart(8), 'worst joint'.padStart(14), 'rate'.padStart(7), 'longest s'.padStart(9), 'sensor dev mm'.padStart(13)]
+    : ['profile'.padEnd(8), 'scenario'.padEnd(15), 'mpjpe synth'.padStart(11), 'raw'.padStart(6), 'ratio'.padStart(6), 'jitter synth'.padStart(12), 'truth'.padStart(6), 'ratio'.padStart(6), 'rejected'.padStart(8)];
+  const rows: string[] = [];
+  for (const [profile, scenarios] of Object.entries(profiles)) {
+    for (const [name, report] of Object.entries(scenarios)) {
+      const { synthesis, raw } = report.methods;
+      if (withoutTruth) {
+        const worst = worstJoint(synthesis);
+        rows.push([profile.padEnd(8), name.padEnd(15), cell(synthesis.rejected_rate, 4, 8), (worst?.joint ?? '–').padStart(14), cell(worst?.rate, 4, 7), cell(synthesis.longest_rejection_s, 3, 9), cell(synthesis.sensor_deviation_mm, 1, 13)].join(' '));
+        continue;
+      }
+      const ratio = (a: number | null, b: number | null): number | null => (a === null || b === null || b === 0 ? null : a / b);
+      rows.push([
+        profile.padEnd(8),
+        name.padEnd(15),
+        cell(synthesis.mpjpe_mm, 1, 11),
+        cell(raw.mpjpe_mm, 1, 6),
+        cell(ratio(synthesis.mpjpe_mm, raw.mpjpe_mm), 2, 6),
+        cell(synthesis.jitter, 1, 12),
+        cell(synthesis.truth_jitter, 1, 6),
+        cell(ratio(synthesis.jitter, synthesis.truth_jitter), 2, 6),
+        cell(synthesis.rejected_rate, 4, 8),
+      ].join(' '));
+    }
+  }
+  return [header.join(' '), ...rows].join('\n') + '\n';
 }

@@ -5,12 +5,13 @@ import { CodedError } from '../errors/CodedError';
  *
  *   BAD_SEED          the seed is not a whole number in 0..4294967295
  *   UNKNOWN_SCENARIO  the scenario name is not one of SCENARIO_NAMES
+ *   UNKNOWN_PROFILE   the sensor profile name is not one of SENSOR_PROFILE_NAMES
  *   BAD_OPTION        an option is missing, malformed or out of range (distance, rate, fps, ...)
  *   BAD_WINDOW        --start/--duration select no frames of the clip
  *   INPUT_NOT_FOUND   the BVH file does not exist or cannot be read
  *   OUTPUT_FAILED     the output file cannot be created or written
  */
-export type SimulationErrorCode = 'BAD_SEED' | 'UNKNOWN_SCENARIO' | 'BAD_OPTION' | 'BAD_WINDOW' | 'INPUT_NOT_FOUND' | 'OUTPUT_FAILED';
+export type SimulationErrorCode = 'BAD_SEED' | 'UNKNOWN_SCENARIO' | 'UNKNOWN_PROFILE' | 'BAD_OPTION' | 'BAD_WINDOW' | 'INPUT_NOT_FOUND' | 'OUTPUT_FAILED';
 
 /** A simulator input that cannot be used; `message` says what is wrong and what to do. */
 export class SimulationError extends CodedError<SimulationErrorCode> {

@@ -1,4 +1,4 @@
-import { BONE_COUNT, CANONICAL_BONES, REST_OFFSETS, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
+import { BONE_COUNT, CANONICAL_BONES, REST_END_SITES, REST_OFFSETS, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
 import type { Rng } from './rng';
 
 /**
@@ -49,6 +49,20 @@ export function scaledBoneOffsets(proportions: BodyProportions): Float32Array {
     for (let axis = 0; axis < 3; axis++) offsets[bone * 3 + axis] = REST_OFFSETS[bone * 3 + axis] * factor;
   }
   return offsets;
+}
+
+/**
+ * The person's bone end sites [B×3], metres in each bone's rest frame (REST_END_SITES scaled with
+ * the bone's own group: a hand's finger tips with the arms, the top of the head with the trunk).
+ * Sensor profiles place joints along them (a palm point part way to the finger tips). Allocates.
+ */
+export function scaledEndSites(proportions: BodyProportions): Float32Array {
+  const endSites = new Float32Array(BONE_COUNT * 3);
+  for (let bone = 0; bone < BONE_COUNT; bone++) {
+    const factor = proportions.scale * proportions[BONE_GROUP[bone]];
+    for (let axis = 0; axis < 3; axis++) endSites[bone * 3 + axis] = REST_END_SITES[bone * 3 + axis] * factor;
+  }
+  return endSites;
 }
 
 /**

@@ -1,5 +1,6 @@
 import { SENSOR_JOINTS } from '../skeleton/sensorJoints';
 import type { FailureEpisode } from './failureEpisode';
+import { DEFAULT_SENSOR_PROFILE } from './sensorProfiles';
 import type { SimulatedRecording } from './simulateRecording';
 
 /** One episode in words, e.g. "occlusion leftArm lost frames 12–71". */
@@ -19,11 +20,12 @@ export function describeEpisode(episode: FailureEpisode): string {
   }
 }
 
-/** A summary for the tools' console output: frames, corrupted share, the episodes. */
+/** A summary for the tools' console output: frames, sensor profile (when not NiTE2), corrupted share, the episodes. */
 export function describeRecording(recording: SimulatedRecording): string {
   const frames = recording.frames.length;
   const corruptFrames = recording.frames.filter((frame) => (frame.users[0]?.truth?.corrupt.length ?? 0) > 0).length;
-  const lines = [`${frames} frames (${(frames / recording.settings.fps).toFixed(2)} s), ${recording.episodes.length} failure episodes`];
+  const profile = recording.settings.profile === DEFAULT_SENSOR_PROFILE ? '' : `, sensor profile ${recording.settings.profile}`;
+  const lines = [`${frames} frames (${(frames / recording.settings.fps).toFixed(2)} s)${profile}, ${recording.episodes.length} failure episodes`];
   if (recording.frames[0]?.users[0]?.truth !== undefined) lines.push(`frames with corrupted joints: ${corruptFrames} (${((100 * corruptFrames) / Math.max(1, frames)).toFixed(1)}%)`);
   for (const episode of recording.episodes) lines.push(`  ${describeEpisode(episode)}`);
   return lines.join('\n');

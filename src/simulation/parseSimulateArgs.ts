@@ -1,5 +1,6 @@
 import { MAX_SEED } from './rng';
 import { isScenarioName, SCENARIO_DESCRIPTIONS, SCENARIO_NAMES } from './scenarios';
+import { DEFAULT_SENSOR_PROFILE, isSensorProfileName, SENSOR_PROFILE_NAMES, SENSOR_PROFILES } from './sensorProfiles';
 import type { SimulationOptions } from './simulateRecording';
 import { SimulationError } from './SimulationError';
 
@@ -21,12 +22,14 @@ export interface SimulateCommand {
 
 export const SIMULATE_USAGE = [
   'usage: npm run simulate -- --bvh CLIP.bvh --scenario NAME --seed N --out FILE.skel.jsonl',
-  '         [--start SECONDS] [--duration SECONDS] [--distance METRES] [--rate FACTOR] [--no-truth] [--fps-override FPS]',
+  '         [--profile NAME] [--start SECONDS] [--duration SECONDS] [--distance METRES] [--rate FACTOR] [--no-truth] [--fps-override FPS]',
   'scenarios:',
   ...SCENARIO_NAMES.map((name) => `  ${name.padEnd(15)} ${SCENARIO_DESCRIPTIONS[name]}`),
+  `sensor profiles (docs/sensor-profiles.md; default ${DEFAULT_SENSOR_PROFILE}):`,
+  ...SENSOR_PROFILE_NAMES.map((name) => `  ${name.padEnd(15)} ${SENSOR_PROFILES[name].tracker}`),
 ].join('\n');
 
-const VALUE_FLAGS = new Set(['bvh', 'scenario', 'seed', 'out', 'start', 'duration', 'distance', 'rate', 'fps-override']);
+const VALUE_FLAGS = new Set(['bvh', 'scenario', 'profile', 'seed', 'out', 'start', 'duration', 'distance', 'rate', 'fps-override']);
 const BOOLEAN_FLAGS = new Set(['no-truth', 'help']);
 
 /** Result of parsing: a command to run, or a request for the usage text. */
@@ -62,6 +65,8 @@ export function parseSimulateArgs(args: readonly string[]): ParsedSimulateArgs {
   const bvh = required('bvh', '../shared/mocap/cmu/29_03.bvh');
   const scenario = required('scenario', 'mixed');
   if (!isScenarioName(scenario)) throw new SimulationError('UNKNOWN_SCENARIO', `--scenario ${scenario}: unknown scenario; use one of ${SCENARIO_NAMES.join(', ')}`);
+  const profile = values.get('profile');
+  if (profile !== undefined && !isSensorProfileName(profile)) throw new SimulationError('UNKNOWN_PROFILE', `--profile ${profile}: unknown sensor profile; use one of ${SENSOR_PROFILE_NAMES.join(', ')}`);
   const seedText = required('seed', '7');
   if (!/^\d+$/.test(seedText) || Number(seedText) > MAX_SEED) throw new SimulationError('BAD_SEED', `--seed ${seedText}: expected a whole number from 0 to ${MAX_SEED}, e.g. --seed 7`);
   const out = required('out', 'take.skel.jsonl');
@@ -78,6 +83,8 @@ export function parseSimulateArgs(args: readonly string[]): ParsedSimulateArgs {
   const baseName = bvh.replace(/\\/g, '/').split('/').pop()!.replace(/\.bvh$/i, '');
   const options: SimulationOptions = {
     scenario,
+    // Left out for the default, so that a NiTE2 command parses exactly as it did before profiles existed.
+    ...(profile === undefined ? {} : { profile }),
     seed: Number(seedText),
     startSeconds: number('start', 'a time in seconds, e.g. 2.5'),
     durationSeconds: number('duration', 'a length in seconds, e.g. 5'),

@@ -1,7 +1,7 @@
 import { BONE_COUNT, BONE_INDEX } from '../skeleton/canonicalSkeleton';
 import { headingOf, removeHeading, rotateFloorVector } from '../math/heading';
 import type { CanonicalClip } from '../motion/bvhImport';
-import { rootScaleOf, scaledBoneOffsets, type BodyProportions } from './bodyProportions';
+import { rootScaleOf, scaledBoneOffsets, scaledEndSites, type BodyProportions } from './bodyProportions';
 import type { Rng } from './rng';
 
 /**
@@ -37,7 +37,8 @@ export function chooseSensorPlacement(rng: Rng, distanceMetres?: number): Sensor
  * A clip window placed in front of the sensor, still in canonical conventions (metres, y up,
  * the person's forward is canonical +z) but with the sensor at the origin: canonical z = −sensor z.
  * Layout: rootPositions [n×3] metres, rotations [n×B×4] local x,y,z,w (hips heading-corrected),
- * offsets [B×3] metres (the person's proportions).
+ * offsets [B×3] metres (the person's proportions), endSites [B×3] metres (the same person's bone
+ * ends, for joints a sensor profile places part way along a bone).
  */
 export interface PlacedClip {
   readonly frames: number;
@@ -45,6 +46,7 @@ export interface PlacedClip {
   readonly rootPositions: Float64Array;
   readonly rotations: Float32Array;
   readonly offsets: Float32Array;
+  readonly endSites: Float32Array;
   /** Scale for the sensor joint sites (head centre, palm), relative to the canonical skeleton. */
   readonly siteScale: number;
   /** The clip's hips heading at the start of the window that was removed, radians. */
@@ -102,6 +104,7 @@ export function placeClip(clip: CanonicalClip, startFrame: number, frameCount: n
     rootPositions,
     rotations,
     offsets: scaledBoneOffsets(proportions),
+    endSites: scaledEndSites(proportions),
     siteScale: proportions.scale,
     removedHeading,
   };

@@ -11,8 +11,10 @@ import { planEpisodes } from './planEpisodes';
 import { reorientMovedJoints } from './reorientMovedJoints';
 import { createRng, deriveSeed, MAX_SEED } from './rng';
 import { isScenarioName, SCENARIO_NAMES, type ScenarioName } from './scenarios';
+import { createSensorConfidence } from './sensorConfidence';
 import { createSensorFrameState } from './sensorFrameState';
 import { createSensorNoise, NOISE_MODEL } from './sensorNoise';
+import { DEFAULT_SENSOR_PROFILE, isSensorProfileName, SENSOR_PROFILE_NAMES, SENSOR_PROFILES, type SensorProfileName } from './sensorProfiles';
 import { SimulationError } from './SimulationError';
 import { computeTruthPoses } from './truthPoses';
 
@@ -20,6 +22,8 @@ import { computeTruthPoses } from './truthPoses';
 export interface SimulationOptions {
   /** One of SCENARIO_NAMES (checked: a string from the CLI is fine). */
   scenario: string;
+  /** One of SENSOR_PROFILE_NAMES: which tracker's joint definitions and confidences (default nite2; checked). */
+  profile?: string;
   /** Unsigned 32-bit integer; the same seed and input give the same recording. */
   seed: number;
   /** Start of the window in the clip, seconds (default 0). */
@@ -42,6 +46,7 @@ export interface SimulationOptions {
 export interface SimulationSettings {
   readonly clip: string;
   readonly scenario: ScenarioName;
+  readonly profile: SensorProfileName;
   readonly seed: number;
   readonly rate: number;
   readonly noiseScale: number;
@@ -66,14 +71,18 @@ export interface SimulatedRecording {
 const USER_ID = 1;
 
 /**
- * Turns a canonical motion clip into what a Kinect-class sensor with NiTE2 would report for it
- * in the given scenario: placement, body size, noise, failures, labels. Pure and deterministic
+ * Turns a canonical motion clip into what a Kinect-class sensor with NiTE2 (or the tracker of
+ * another sensor profile) would report for it in the given scenario: placement, body size,
+ * joint definitions, noise, failures, labels, confidences. Pure and deterministic
  * (seeded streams, no Math.random); does not modify the clip. Throws SimulationError for bad
  * options. Allocates the whole recording (clips are seconds to minutes long).
  */
 export function simulateRecording(clip: CanonicalClip, options: SimulationOptions): SimulatedRecording {
   const { scenario, seed } = options;
   if (!isScenarioName(scenario)) throw new SimulationError('UNKNOWN_SCENARIO', `unknown scenario "${scenario}"; use one of ${SCENARIO_NAMES.join(', ')}`);
+  const profileName = options.profile ?? DEFAULT_SENSOR_PROFILE;
+  if (!isSensorProfileName(profileName)) throw new SimulationError('UNKNOWN_PROFILE', `unknown sensor profile "${profileName}"; use one of ${SENSOR_PROFILE_NAMES.join(', ')}`);
+  const profile = SENSOR_PROFILES[profileName];
   if (!Number.isInteger(seed) || seed < 0 || seed > MAX_SEED) throw new SimulationError('BAD_SEED', `seed ${seed} is not a whole number in 0..${MAX_SEED}; give e.g. 7`);
   const rate = checkedNumber(options.rate ?? 1, 'rate', 0.05, 10);
   const noiseScale = checkedNumber(options.noiseScale ?? 1, 'noise scale', 0, 100);
@@ -85,9 +94,11 @@ export function simulateRecording(clip: CanonicalClip, options: SimulationOption
   const proportions = chooseBodyProportions(createRng(deriveSeed(seed, 'body')));
   const placement = chooseSensorPlacement(createRng(deriveSeed(seed, 'placement')), distance);
   const placed = placeClip(clip, startFrame, frames, placement, proportions);
-  const truth = computeTruthPoses(placed);
+  const truth = computeTruthPoses(placed, profile);
   const episodes = planEpisodes(scenario, createRng(deriveSeed(seed, `episodes:${scenario}`)), { fps, truth, rate });
   const noise = createSensorNoise(createRng(deriveSeed(seed, 'noise')), noiseScale, fps);
+  // Its own stream: NiTE2 draws nothing from it, so adding profiles changed no NiTE2 recording.
+  const confidence = createSensorConfidence(profile, createRng(deriveSeed(seed, 'confidence')), fps);
 
   const state = createSensorFrameState(fps);
   const memory = createOcclusionMemory();
@@ -104,11 +115,12 @@ export function simulateRecording(clip: CanonicalClip, options: SimulationOption
     }
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
       state.pc[j] = 1;
-      state.qc[j] = SENSOR_ORIENTATION_BONE[j] < 0 ? 0 : 1;
+      state.qc[j] = profile.orientations && SENSOR_ORIENTATION_BONE[j] >= 0 ? 1 : 0;
     }
     applyFailures(episodes, state, memory);
     reorientMovedJoints(state);
     const corrupt = labelCorruptJoints(state);
+    confidence.nextFrame(state);
 
     const joints: RecordedJoint[] = new Array(SENSOR_JOINT_COUNT);
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
@@ -134,6 +146,7 @@ export function simulateRecording(clip: CanonicalClip, options: SimulationOption
   const settings: SimulationSettings = {
     clip: options.clipName ?? clip.name,
     scenario,
+    profile: profileName,
     seed,
     rate,
     noiseScale,
@@ -171,14 +184,20 @@ function selectWindow(clip: CanonicalClip, startSeconds: number, durationSeconds
 
 const fixed = (value: number, digits: number): string => value.toFixed(digits);
 
-/** The recording header for these settings: `source` in words, the same settings as data under `simulator`. */
+/**
+ * The recording header for these settings: `source` in words, the same settings as data under
+ * `simulator`. A NiTE2 recording names no profile (its header is what it was before profiles
+ * existed); any other names it in `source` and in `simulator.profile`.
+ */
 export function simulationHeader(settings: SimulationSettings): RecordingHeader {
   const { placement, proportions: body } = settings;
+  const nite2 = settings.profile === DEFAULT_SENSOR_PROFILE;
+  const tracker = nite2 ? SENSOR_PROFILES.nite2.tracker : `${SENSOR_PROFILES[settings.profile].tracker} (sensor profile ${settings.profile})`;
   const startSeconds = settings.startFrame / settings.fps;
   const endSeconds = (settings.startFrame + settings.frames) / settings.fps;
   const floorMm = -Math.round(placement.sensorHeightMetres * 1000);
   const source =
-    `simulated Kinect/NiTE2 from motion capture: clip ${settings.clip} ${fixed(startSeconds, 2)}–${fixed(endSeconds, 2)} s, ` +
+    `simulated ${tracker} from motion capture: clip ${settings.clip} ${fixed(startSeconds, 2)}–${fixed(endSeconds, 2)} s, ` +
     `scenario ${settings.scenario} (rate ${settings.rate}), seed ${settings.seed}; ` +
     `person at ${fixed(placement.distanceMetres, 2)} m (x ${fixed(placement.lateralMetres, 2)} m), facing the sensor (heading ${fixed(settings.removedHeadingDegrees, 1)}° removed); ` +
     `sensor ${fixed(placement.sensorHeightMetres, 2)} m above the floor (floor y = ${floorMm} mm); ` +
@@ -195,6 +214,7 @@ export function simulationHeader(settings: SimulationSettings): RecordingHeader 
     extra: {
       simulator: {
         clip: settings.clip,
+        ...(nite2 ? {} : { profile: settings.profile }),
         scenario: settings.scenario,
         seed: settings.seed,
         rate: settings.rate,

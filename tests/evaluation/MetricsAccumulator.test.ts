@@ -28,6 +28,33 @@ describe('MetricsAccumulator', () => {
     expect(b.toJson().mpjpe_mm).toBeCloseTo(10 / 30, 2);
   });
 
+  it('must count frames without truth for rejected_rate and jitter only', () => {
+    const truth = new Float64Array(45);
+    const predicted = new Float64Array(45).fill(7);
+    const a = new MetricsAccumulator(true);
+    const present = mask(Array.from({ length: 10 }, (_, j) => j));
+    a.addFrame(predicted, null, mask([]), mask([0]), present, mask([0, 1]));
+    a.addJitter(150, null);
+    const json = a.toJson();
+    expect(json.mpjpe_mm).toBeNull();
+    expect(json.mpjpe_filled_mm).toBeNull();
+    expect(json.mpjpe_corrupt_mm).toBeNull();
+    expect(json.mpjpe_lower_mm).toBeNull();
+    expect(json.truth_jitter).toBeNull();
+    expect(json.detect).toBeNull();
+    expect(json.rejected_rate).toBeCloseTo(2 / 10, 5);
+    expect(json.jitter).toBe(10);
+    // Pooled with a frame that has truth: the truth-based fields come from that frame alone.
+    a.addFrame(truth, truth, mask([]), mask([]), mask(Array.from({ length: 15 }, (_, j) => j)), mask([]));
+    a.addJitter(0, 30);
+    const pooled = a.toJson();
+    expect(pooled.mpjpe_mm).toBe(0);
+    expect(pooled.detect).toEqual({ precision: null, recall: null, f1: null });
+    expect(pooled.rejected_rate).toBeCloseTo(2 / 25, 5);
+    expect(pooled.jitter).toBe(5);
+    expect(pooled.truth_jitter).toBe(2);
+  });
+
   it('must leave out what it cannot compute', () => {
     const json = new MetricsAccumulator(true).toJson();
     expect(json).toEqual({

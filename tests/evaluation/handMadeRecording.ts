@@ -50,3 +50,27 @@ export function writeRecording(name: string, lines: string[]): string {
   writeFileSync(file, lines.join('\n') + '\n');
   return file;
 }
+
+/**
+ * A hand-made 6-frame take without truth (a real sensor's recording, as `--without-truth` reads
+ * it). Joint j stands still at (100·j, 1000, 2000) mm with pc = 1, except:
+ *   joint 0 moves along x by f³ mm in frame f (third difference 6 mm: 6 mm · 30³ / 1000 = 162 m/s³)
+ *   joint 2 is null in frame 4
+ *   joint 3 has pc = 0 in frame 1 (present, not tracked)
+ *   joint 5 has pc = 0.5 throughout (inferred, still present with pc > 0)
+ * The input jitter counts the joints present with pc > 0 in four consecutive frames: 14 in
+ * frame 3 (not joint 3), 13 in frame 4 (not 2, not 3), 14 in frame 5 (not 2), so it is
+ * 3 · 162 / 41 m/s³. raw's own jitter is over all 15 joints: 3 · 162 / 45.
+ */
+export function handMadeTakeFrames(): string[] {
+  const lines: string[] = [];
+  for (let f = 0; f < 6; f++) {
+    const joints: Joint[] = [];
+    for (let j = 0; j < 15; j++) joints.push([100 * j, 1000, 2000, j === 5 ? 0.5 : 1, 0, 0, 0, 1, 0]);
+    joints[0]![0] = f ** 3;
+    if (f === 4) joints[2] = null;
+    if (f === 1) joints[3]![3] = 0;
+    lines.push(JSON.stringify({ t: (f * 1000) / 30, frame: f, users: [{ id: 1, state: 'tracked', joints }] }));
+  }
+  return lines;
+}

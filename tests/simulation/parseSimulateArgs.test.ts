@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { parseSimulateArgs } from '../../src/simulation/parseSimulateArgs';
+import { parseSimulateArgs, SIMULATE_USAGE } from '../../src/simulation/parseSimulateArgs';
+import { SENSOR_PROFILE_NAMES } from '../../src/simulation/sensorProfiles';
 import { SimulationError } from '../../src/simulation/SimulationError';
 
 const base = ['--bvh', '../shared/mocap/cmu/29_03.bvh', '--scenario', 'mixed', '--seed', '7', '--out', 'take.skel.jsonl'];
@@ -27,6 +28,17 @@ describe('parseSimulateArgs', () => {
         options: { scenario: 'mixed', seed: 7, startSeconds: 2.5, durationSeconds: 5, distanceMetres: 3, rate: 0.5, includeTruth: false, clipName: '29_03' },
       },
     });
+  });
+
+  it('must take a sensor profile, and leave it out for the default so NiTE2 commands parse as before', () => {
+    const parsed = parseSimulateArgs([...base, '--profile', 'kinect1']);
+    expect(parsed.kind === 'run' && parsed.command.options.profile).toBe('kinect1');
+    const plain = parseSimulateArgs(base);
+    expect(plain.kind === 'run' && 'profile' in plain.command.options).toBe(false);
+    expect(codeOf([...base, '--profile', 'kinect3'])).toBe('UNKNOWN_PROFILE');
+    expect(codeOf([...base, '--profile'])).toBe('BAD_OPTION');
+    expect(SIMULATE_USAGE).toContain('--profile NAME');
+    for (const name of SENSOR_PROFILE_NAMES) expect(SIMULATE_USAGE).toContain(`  ${name}`);
   });
 
   it('must ask for the usage text with --help', () => {

@@ -29,16 +29,21 @@ function simulate(args: string[]): Promise<Run> {
 }
 
 const walkArgs = ['--bvh', walkClip, '--scenario', 'jumps', '--seed', '3', '--duration', '2', '--out', join(scratch, 'walk.skel.jsonl')];
+const webcamArgs = ['--bvh', walkClip, '--scenario', 'occlusion', '--profile', 'webcam', '--seed', '3', '--duration', '2', '--out', join(scratch, 'webcam.skel.jsonl')];
 let missing: Run;
 let badSeed: Run;
 let walk: Run;
+let webcam: Run;
+let badProfile: Run;
 
 // The runs start together: each tsx start-up takes a second or two.
 beforeAll(async () => {
-  [missing, badSeed, walk] = await Promise.all([
+  [missing, badSeed, walk, webcam, badProfile] = await Promise.all([
     simulate(['--bvh', 'no/such/clip.bvh', '--scenario', 'clean', '--seed', '1', '--out', join(scratch, 'x.skel.jsonl')]),
     simulate(['--bvh', walkClip, '--scenario', 'clean', '--seed', 'abc', '--out', join(scratch, 'x.skel.jsonl')]),
     hasWalkClip ? simulate(walkArgs) : Promise.resolve({ status: null, lines: [] }),
+    hasWalkClip ? simulate(webcamArgs) : Promise.resolve({ status: null, lines: [] }),
+    simulate(['--bvh', walkClip, '--scenario', 'clean', '--profile', 'kinect3', '--seed', '1', '--out', join(scratch, 'x.skel.jsonl')]),
   ]);
 }, 30_000);
 
@@ -61,10 +66,19 @@ describe('tools/simulate.ts', () => {
 
   it('must write exactly the text simulateFromBvh makes for the command', () => {
     expect(hasWalkClip, 'the walk clip of ../shared/mocap/cmu is missing beside the repository').toBe(true);
-    expect(walk.status).toBe(0);
-    const parsed = parseSimulateArgs(walkArgs);
-    if (parsed.kind !== 'run') throw new Error('expected a run command');
-    const { text } = simulateFromBvh(parsed.command, readFileSync(walkClip, 'utf8'));
-    expect(readFileSync(join(scratch, 'walk.skel.jsonl'), 'utf8')).toBe(text);
+    for (const [run, args, file] of [[walk, walkArgs, 'walk.skel.jsonl'], [webcam, webcamArgs, 'webcam.skel.jsonl']] as const) {
+      expect(run.status).toBe(0);
+      const parsed = parseSimulateArgs(args);
+      if (parsed.kind !== 'run') throw new Error('expected a run command');
+      const { text } = simulateFromBvh(parsed.command, readFileSync(walkClip, 'utf8'));
+      expect(readFileSync(join(scratch, file), 'utf8')).toBe(text);
+    }
+    expect(readFileSync(join(scratch, 'webcam.skel.jsonl'), 'utf8')).toContain('(sensor profile webcam)');
+  });
+
+  it('must exit with 2 and one line for an unknown sensor profile', () => {
+    expect(badProfile.status).toBe(2);
+    expect(badProfile.lines).toHaveLength(1);
+    expect(badProfile.lines[0]).toContain('--profile kinect3');
   });
 });
