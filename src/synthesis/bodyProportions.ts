@@ -10,7 +10,7 @@ import { RobustRunningMean } from './reliability/robustRunningMean';
  * ratio near 1 for a person of canonical size. Left and right limbs are pooled into one
  * measurement. Per measurement (RobustRunningMean):
  *   - warm-up: plain mean of the first WARM_UP_SAMPLES plausible ratios (inside
- *     [MIN_RATIO, MAX_RATIO]; a 40 % error is a tracking failure, not a person);
+ *     [MIN_RATIO, MAX_RATIO]);
  *   - then a slow exponential moving average (EMA_RATE per frame, ≈ 3 s time constant at
  *     30 fps) that ignores ratios more than OUTLIER_FRACTION away from the estimate;
  *   - after RESTART_AFTER consecutive rejections the estimate was wrong (e.g. a warm-up on a
@@ -40,9 +40,14 @@ export const MEASUREMENT_COUNT = MEASUREMENTS.length;
 /** Names of the measurements, in state order (for the overlay and tests). */
 export const MEASUREMENT_NAMES: readonly string[] = MEASUREMENTS.map((m) => m.name);
 
-/** Ratios accepted during the warm-up: a 40 % wrong limb is a tracking error, not a person. */
-export const MIN_RATIO = 0.6;
-export const MAX_RATIO = 1.6;
+/**
+ * Ratios accepted during the warm-up. Only reliable joints are measured, and trackers place
+ * their joints their own way: Kinect v1's torso→neck is 1.72 × the canonical skeleton's
+ * (docs/sensor-profiles.md), so a band of 0.6–1.6 left its upper trunk at the canonical length and
+ * its neck 9 cm from where it was sensed. Half or twice the canonical length is a tracking error.
+ */
+export const MIN_RATIO = 0.5;
+export const MAX_RATIO = 2;
 /** Samples averaged before the estimate exists. */
 export const WARM_UP_SAMPLES = 15;
 /** EMA weight of one new sample once warmed up (time constant ≈ 1/rate frames). */

@@ -23,6 +23,23 @@ function personJoints(scale: number, armFactor = 1): Float32Array {
 }
 
 describe('BodyProportions', () => {
+  it('must learn an upper trunk 1.7 × canonical (a tracker whose torso joint sits low on the spine), and refuse one twice that', () => {
+    for (const [factor, learned] of [[1.7, true], [2.2, false]] as const) {
+      const proportions = new BodyProportions();
+      const joints = personJoints(1);
+      const reliable = new Uint8Array(SENSOR_JOINT_COUNT).fill(1);
+      const neck = SENSOR_INDEX.neck * 3;
+      const torso = SENSOR_INDEX.torso * 3;
+      for (let c = 0; c < 3; c++) joints[torso + c] = joints[neck + c] + (joints[torso + c] - joints[neck + c]) * factor;
+      for (let frame = 0; frame < WARM_UP_SAMPLES * 2; frame++) proportions.update(joints, reliable);
+      const upperChest = BONE_INDEX.upperChest;
+      const ratio = proportions.offsets[upperChest * 3 + 1] / REST_OFFSETS[upperChest * 3 + 1];
+      if (learned) expect(ratio).toBeCloseTo(factor, 2);
+      else expect(ratio).toBeLessThan(1.2);
+    }
+  });
+
+
   it('must converge to the person’s scale from noisy reliable frames', () => {
     const proportions = new BodyProportions();
     const truth = personJoints(1.07);
