@@ -15,9 +15,9 @@
  *   --without-truth      simulate the recordings without truth and evaluate them as real takes
  *                        (eval --without-truth): rejection per joint, longest rejection, sensor deviation
  * With --json: one object {"database": FILE, "scenarios": {name: {synthesis, raw, hold, rest}},
- * "reliabilityMs": {name: {median, p99}}, "recordings": {name: [{file, frames}]}} on stdout
+ * "reliabilityMs": {name: {median, p99}}, "lagFrames": {name: frames}, "recordings": {name: [{file, frames}]}} on stdout
  * (with "profile": NAME for a profile other than nite2); for --profile all
- * {"database": FILE, "profiles": {NAME: {"scenarios", "reliabilityMs", "recordings"}}};
+ * {"database": FILE, "profiles": {NAME: {"scenarios", "reliabilityMs", "lagFrames", "recordings"}}};
  * progress on stderr.
  */
 import { resolve } from 'node:path';
@@ -75,14 +75,14 @@ const profiles: readonly SensorProfileName[] = profileArg === 'all' ? SENSOR_PRO
 const withoutTruth = values['without-truth'] ?? false;
 
 /** The JSON of one profile: its reports' pooled methods per scenario, the reliability times, the recordings. */
-function profileJson(result: HeldOutProfileResult): { scenarios: Record<string, unknown>; reliabilityMs: HeldOutProfileResult['reliabilityMs']; recordings: Record<string, unknown> } {
+function profileJson(result: HeldOutProfileResult): { scenarios: Record<string, unknown>; reliabilityMs: HeldOutProfileResult['reliabilityMs']; lagFrames: HeldOutProfileResult['lagFrames']; recordings: Record<string, unknown> } {
   const byScenario: Record<string, unknown> = {};
   const recordings: Record<string, unknown> = {};
   for (const [name, report] of Object.entries(result.scenarios)) {
     byScenario[name] = report.methods;
     recordings[name] = report.perRecording.map((recording) => ({ file: recording.file, frames: recording.frames }));
   }
-  return { scenarios: byScenario, reliabilityMs: result.reliabilityMs, recordings };
+  return { scenarios: byScenario, reliabilityMs: result.reliabilityMs, lagFrames: result.lagFrames, recordings };
 }
 
 const started = performance.now();
@@ -101,13 +101,14 @@ try {
       process.stdout.write(JSON.stringify({ database: result.database, ...profile, ...profileJson(results[0][1]) }) + '\n');
     }
   } else {
-    const table = (profileResult: HeldOutProfileResult): string => (withoutTruth ? formatHeldOutTakeTable(profileResult.scenarios) : formatHeldOutTable(profileResult.scenarios, profileResult.reliabilityMs));
+    const table = (profileResult: HeldOutProfileResult): string => (withoutTruth ? formatHeldOutTakeTable(profileResult.scenarios) : formatHeldOutTable(profileResult.scenarios, profileResult.reliabilityMs, profileResult.lagFrames));
     if (results.length === 1 && profileArg === DEFAULT_SENSOR_PROFILE) {
       process.stdout.write(table(results[0][1]));
     } else {
       for (const [profile, profileResult] of results) process.stdout.write(`profile ${profile}:\n${table(profileResult)}\n`);
       const summary: Record<string, Record<string, EvaluationReport>> = Object.fromEntries(results.map(([profile, profileResult]) => [profile, profileResult.scenarios]));
-      process.stdout.write(`summary:\n${formatProfileSummary(summary, withoutTruth)}`);
+      const lags = Object.fromEntries(results.map(([profile, profileResult]) => [profile, profileResult.lagFrames]));
+      process.stdout.write(`summary:\n${formatProfileSummary(summary, withoutTruth, lags)}`);
     }
   }
   process.stderr.write(`eval:heldout: done in ${((performance.now() - started) / 1000).toFixed(1)} s\n`);

@@ -9,6 +9,7 @@ import { EvaluationError } from './EvaluationError';
 import { HoldBaseline } from './holdBaseline';
 import { InputJitterHistory } from './InputJitterHistory';
 import { JitterHistory } from './JitterHistory';
+import { LagAccumulator } from './LagAccumulator';
 import { MetricsAccumulator } from './MetricsAccumulator';
 import { RawBaseline } from './rawBaseline';
 import { RestBaseline } from './restBaseline';
@@ -63,6 +64,9 @@ export class EvaluationRun {
     truth: new JitterHistory(),
   };
   private readonly inputHistory = new InputJitterHistory();
+  /** The synthesis's lag behind the truth, over every recording of the run (reliable joints only). */
+  readonly lag = new LagAccumulator();
+  private readonly taken = new Uint8Array(SENSOR_JOINT_COUNT);
 
   constructor(
     database: SegmentDatabase,
@@ -95,6 +99,7 @@ export class EvaluationRun {
     for (const baseline of this.baselines) baseline.reset();
     for (const history of Object.values(this.histories)) history.reset();
     this.inputHistory.reset();
+    this.lag.interrupt();
     let frames = 0;
     let scored = 0;
     // Decided by the first scored frame: a recording has truth in every frame or in none.
@@ -126,6 +131,7 @@ export class EvaluationRun {
         // Nothing to score in this frame; jitter needs consecutive scored frames.
         for (const history of Object.values(this.histories)) history.reset();
         this.inputHistory.reset();
+        this.lag.interrupt();
         if (takes !== null) for (const name of METHOD_NAMES) takes[name].interrupt(recorded.t);
         continue;
       }
@@ -153,6 +159,10 @@ export class EvaluationRun {
       scored++;
 
       methods.synthesis.addFrame(output.predictedPositions, scoredTruth, this.unusable, this.corrupt, this.candidate, this.rejected);
+      if (scoredTruth !== null) {
+        for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.taken[j] = this.candidate[j] === 1 && this.rejected[j] === 0 ? 1 : 0;
+        this.lag.addFrame(output.predictedPositions, scoredTruth, this.taken);
+      }
       for (const baseline of this.baselines) methods[baseline.name].addFrame(baseline.predicted, scoredTruth, this.unusable, this.corrupt, this.candidate, this.never);
 
       // The truth stream is empty without truth; the methods' own jitter needs none.

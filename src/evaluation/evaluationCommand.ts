@@ -86,21 +86,21 @@ export async function evaluateFiles(
   return (await evaluateFilesWithTimes(files, database, { filler }, log, settings)).report;
 }
 
-/** evaluateFiles with any pipeline options, plus the reliability stage's time per frame (ms) of every frame. */
+/** evaluateFiles with any pipeline options, plus the reliability stage's time per frame (ms) of every frame and the synthesis's lag (LagAccumulator). */
 export async function evaluateFilesWithTimes(
   files: readonly string[],
   database: SegmentDatabase,
   options: Partial<PipelineOptions>,
   log: (line: string) => void,
   settings: EvaluationSettings = { withoutTruth: false },
-): Promise<{ report: EvaluationReport; reliabilityTimes: number[] }> {
+): Promise<{ report: EvaluationReport; reliabilityTimes: number[]; lagFrames: number | null }> {
   const run = new EvaluationRun(database, options, settings);
   const results: RecordingResult[] = [];
   for (const file of files) {
     log(`eval: ${file}`);
     results.push(await run.evaluate(file));
   }
-  return { report: buildReport(results, FILLER_NOTES[options.filler ?? 'segments']), reliabilityTimes: run.reliabilityTimes };
+  return { report: buildReport(results, FILLER_NOTES[options.filler ?? 'segments']), reliabilityTimes: run.reliabilityTimes, lagFrames: run.lag.lagFrames };
 }
 
 /** True for the errors that mean "this input cannot be evaluated" (exit 2), not a bug. */

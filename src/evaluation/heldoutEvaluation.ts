@@ -66,6 +66,8 @@ export interface HeldOutProfileResult {
   readonly scenarios: Record<string, EvaluationReport>;
   /** Per scenario: the reliability stage alone (toCanonical + ReliabilityEstimator), ms per frame. */
   readonly reliabilityMs: Record<string, { median: number | null; p99: number | null }>;
+  /** Per scenario: the synthesis's lag behind the truth on the joints it took from the sensor, frames (LagAccumulator). */
+  readonly lagFrames: Record<string, number | null>;
 }
 
 export interface HeldOutResult {
@@ -174,15 +176,17 @@ export async function runHeldOut(paths: HeldOutPaths, settings: HeldOutSettings,
   for (const profile of settings.profiles ?? [DEFAULT_SENSOR_PROFILE]) {
     const scenarios: Record<string, EvaluationReport> = {};
     const reliabilityMs: Record<string, { median: number | null; p99: number | null }> = {};
+    const lagFrames: Record<string, number | null> = {};
     for (const scenario of settings.scenarios) {
       const files = await heldOutRecordings(paths, key, scenario, settings.seedBase, log, { profile, includeTruth: !withoutTruth });
-      const { report, reliabilityTimes } = await evaluateFilesWithTimes(files, database, { filler: settings.filler, reliability: settings.reliability }, log, { withoutTruth });
+      const { report, reliabilityTimes, lagFrames: lag } = await evaluateFilesWithTimes(files, database, { filler: settings.filler, reliability: settings.reliability }, log, { withoutTruth });
       scenarios[scenario] = report;
+      lagFrames[scenario] = lag;
       const sorted = Float64Array.from(reliabilityTimes).sort();
       const round = (value: number | null) => (value === null ? null : Number(value.toFixed(4)));
       reliabilityMs[scenario] = { median: round(percentile(sorted, 0.5)), p99: round(percentile(sorted, 0.99)) };
     }
-    profiles[profile] = { scenarios, reliabilityMs };
+    profiles[profile] = { scenarios, reliabilityMs, lagFrames };
   }
   return { database: databaseFile, profiles };
 }

@@ -1,5 +1,9 @@
 import { worstJoint, type EvaluationReport } from './evaluationReport';
 
+function ratio(a: number | null, b: number | null): number | null {
+  return a === null || b === null || b === 0 ? null : a / b;
+}
+
 function cell(value: number | null | undefined, digits: number, width: number): string {
   return (value === null || value === undefined ? '–' : value.toFixed(digits)).padStart(width);
 }
@@ -8,9 +12,14 @@ function cell(value: number | null | undefined, digits: number, width: number): 
  * The per-scenario table of `npm run eval:heldout`: the synthesis method's detection
  * (precision, recall, f1), rejected rate, the reliability stage's median ms per frame, the
  * whole pipeline's median and p99 ms per frame, then mpjpe (mm) of every method and
- * the error on the corrupted joints of synthesis against raw.
+ * the error on the corrupted joints of synthesis against raw, the lower body's error, the
+ * synthesis's jitter over the truth's and its lag behind the truth (frames; LagAccumulator).
  */
-export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>, reliabilityMs: Record<string, { median: number | null; p99: number | null }>): string {
+export function formatHeldOutTable(
+  scenarios: Record<string, EvaluationReport>,
+  reliabilityMs: Record<string, { median: number | null; p99: number | null }>,
+  lagFrames: Record<string, number | null> = {},
+): string {
   const header = [
     'scenario'.padEnd(15),
     'frames'.padStart(6),
@@ -29,6 +38,8 @@ export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>, 
     'raw'.padStart(6),
     'lower synth'.padStart(11),
     'rest'.padStart(6),
+    'jitter÷truth'.padStart(12),
+    'lag'.padStart(5),
   ].join(' ');
   const rows = Object.entries(scenarios).map(([name, report]) => {
     const m = report.methods;
@@ -50,6 +61,8 @@ export function formatHeldOutTable(scenarios: Record<string, EvaluationReport>, 
       cell(m.raw.mpjpe_corrupt_mm, 1, 6),
       cell(m.synthesis.mpjpe_lower_mm, 1, 11),
       cell(m.rest.mpjpe_lower_mm, 1, 6),
+      cell(ratio(m.synthesis.jitter, m.synthesis.truth_jitter), 2, 12),
+      cell(lagFrames[name], 2, 5),
     ].join(' ');
   });
   return [header, ...rows].join('\n') + '\n';
@@ -96,10 +109,10 @@ export function formatHeldOutTakeTable(scenarios: Record<string, EvaluationRepor
  * the rejected rate; without truth, the worst joint's rejected rate, the longest rejection and
  * the sensor deviation.
  */
-export function formatProfileSummary(profiles: Record<string, Record<string, EvaluationReport>>, withoutTruth: boolean): string {
+export function formatProfileSummary(profiles: Record<string, Record<string, EvaluationReport>>, withoutTruth: boolean, lagFrames: Record<string, Record<string, number | null>> = {}): string {
   const header = withoutTruth
     ? ['profile'.padEnd(8), 'scenario'.padEnd(15), 'rejected'.padStart(8), 'worst joint'.padStart(14), 'rate'.padStart(7), 'longest s'.padStart(9), 'sensor dev mm'.padStart(13)]
-    : ['profile'.padEnd(8), 'scenario'.padEnd(15), 'mpjpe synth'.padStart(11), 'raw'.padStart(6), 'ratio'.padStart(6), 'jitter synth'.padStart(12), 'truth'.padStart(6), 'ratio'.padStart(6), 'rejected'.padStart(8)];
+    : ['profile'.padEnd(8), 'scenario'.padEnd(15), 'mpjpe synth'.padStart(11), 'raw'.padStart(6), 'ratio'.padStart(6), 'jitter synth'.padStart(12), 'truth'.padStart(6), 'ratio'.padStart(6), 'rejected'.padStart(8), 'lag'.padStart(5)];
   const rows: string[] = [];
   for (const [profile, scenarios] of Object.entries(profiles)) {
     for (const [name, report] of Object.entries(scenarios)) {
@@ -109,7 +122,6 @@ export function formatProfileSummary(profiles: Record<string, Record<string, Eva
         rows.push([profile.padEnd(8), name.padEnd(15), cell(synthesis.rejected_rate, 4, 8), (worst?.joint ?? '–').padStart(14), cell(worst?.rate, 4, 7), cell(synthesis.longest_rejection_s, 3, 9), cell(synthesis.sensor_deviation_mm, 1, 13)].join(' '));
         continue;
       }
-      const ratio = (a: number | null, b: number | null): number | null => (a === null || b === null || b === 0 ? null : a / b);
       rows.push([
         profile.padEnd(8),
         name.padEnd(15),
@@ -120,6 +132,7 @@ export function formatProfileSummary(profiles: Record<string, Record<string, Eva
         cell(synthesis.truth_jitter, 1, 6),
         cell(ratio(synthesis.jitter, synthesis.truth_jitter), 2, 6),
         cell(synthesis.rejected_rate, 4, 8),
+        cell(lagFrames[profile]?.[name], 2, 5),
       ].join(' '));
     }
   }

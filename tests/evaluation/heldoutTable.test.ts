@@ -35,11 +35,11 @@ describe('held-out tables', () => {
 
   it('must give one summary row per profile and scenario with the ratios the targets are stated in', () => {
     const clean = report({ mpjpe_mm: 33, jitter: 90, truth_jitter: 60, rejected_rate: 0.01 }, { mpjpe_mm: 30 });
-    const table = formatProfileSummary({ nite2: { clean }, webcam: { clean, mixed: clean } }, false);
+    const table = formatProfileSummary({ nite2: { clean }, webcam: { clean, mixed: clean } }, false, { nite2: { clean: 1.25 } });
     const rows = table.trim().split('\n');
     expect(rows).toHaveLength(4);
-    expect(rows[1]).toMatch(/^nite2\s+clean\s+33\.0\s+30\.0\s+1\.10\s+90\.0\s+60\.0\s+1\.50\s+0\.0100$/);
-    expect(rows[3]).toMatch(/^webcam\s+mixed/);
+    expect(rows[1]).toMatch(/^nite2\s+clean\s+33\.0\s+30\.0\s+1\.10\s+90\.0\s+60\.0\s+1\.50\s+0\.0100\s+1\.25$/);
+    expect(rows[3]).toMatch(/^webcam\s+mixed.*–$/);
     const take = formatProfileSummary({ kinect1: { clean: report({ rejected_by_joint: byJoint, longest_rejection_s: 2, sensor_deviation_mm: 31 }, {}) } }, true);
     expect(take.trim().split('\n')[1]).toMatch(/^kinect1\s+clean\s+0\.0000\s+leftHand\s+0\.2500\s+2\.000\s+31\.0$/);
   });
