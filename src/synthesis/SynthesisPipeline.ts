@@ -10,7 +10,7 @@ import type { PoseFiller } from './poseFiller';
 import { ReliabilityEstimator } from './reliability/ReliabilityEstimator';
 import type { ReliabilityOptions } from './reliability/reliabilityOptions';
 import { createSensorFrame, type SensorFrame } from './sensorFrame';
-import { OneEuroFilter, type OneEuroSettings } from './oneEuroFilter';
+import { JointSmoothing, type JointSmoothingSettings } from './jointSmoothing';
 import { Synthesizer } from './Synthesizer';
 import { createCanonicalObservation, toCanonical, type CanonicalObservation } from './toCanonical';
 
@@ -40,16 +40,30 @@ export interface PipelineOptions {
 
 /**
  * Smoothing of the reliable joints before they drive the pose (positions in mm, so beta is in
- * Hz per mm/s): sensor noise grows with distance and its third difference (the jitter metric)
- * is ten to twenty times that of real motion. Three One Euro stages in cascade, each at 2 Hz for
- * a still joint and 6 Hz at 1 m/s, roll the noise off steeply while keeping the lag of a fast
- * gesture small. Measured on the eval fixtures (jitter / truth jitter, mpjpe): one stage at 1 Hz
- * 3.7×, 24.9 mm on eval-clean; two stages at 1 Hz 1.31×, 25.9 mm; three stages at 2 Hz 1.06×,
- * 26.6 mm (eval-jumps 1.5×, eval-mixed 0.76×). Lower cutoffs lag gestures more than they help.
+ * Hz per mm/s). Sensor noise grows with distance, and its third difference (the jitter metric)
+ * is ten to twenty times that of real motion. Two smoothings of the same joints:
+ *  - OUTPUT_SMOOTHING drives the pose: a causal quadratic fit over the last 17 samples (0.57 s)
+ *    follows any motion of constant acceleration with no lag, and three light One Euro stages
+ *    (6 Hz still, +10 Hz per m/s) take out the residue the fit leaves. The output lags the
+ *    truth by 1 frame where three 2 Hz stages lagged it by 2–2.25.
+ *  - SELECTION_SMOOTHING only chooses the segments (the k-NN query and the connection cost):
+ *    three One Euro stages at 2 Hz (+4 Hz per m/s). A query with less noise finds segments that
+ *    fill the unreliable bones better: with the output's smoothing as the query, the filled
+ *    joints of mixed-failure recordings were 5–10 mm further off.
+ * Chosen on held-out recordings of every sensor profile at seed base 2000 (window 15, 17, 19;
+ * first stage 5, 6, 7 Hz; two or three stages: docs/evaluation.md, "Smoothing"); the figures are
+ * reported at seed bases 1000 and 3000.
  */
-export const SENSOR_SMOOTHING: Readonly<OneEuroSettings> = Object.freeze({ minCutoff: 2, beta: 0.004, derivativeCutoff: 1 });
-/** Filters in cascade: two first-order stages roll noise off twice as steeply for the same lag. */
-export const SENSOR_SMOOTHING_STAGES = 3;
+export const OUTPUT_SMOOTHING: Readonly<JointSmoothingSettings> = Object.freeze({
+  polynomial: Object.freeze({ window: 17, degree: 2 as const }),
+  oneEuro: Object.freeze({ minCutoff: 6, beta: 0.01, derivativeCutoff: 1 }),
+  stages: 3,
+});
+export const SELECTION_SMOOTHING: Readonly<JointSmoothingSettings> = Object.freeze({
+  polynomial: null,
+  oneEuro: Object.freeze({ minCutoff: 2, beta: 0.004, derivativeCutoff: 1 }),
+  stages: 3,
+});
 
 /** Frame interval assumed for the first frame and after a gap, seconds (NiTE2 runs at 30 fps). */
 const DEFAULT_DT = 1 / 30;
@@ -88,7 +102,10 @@ export class SynthesisPipeline {
   private readonly canonicalJoints = new Float32Array(SENSOR_JOINT_COUNT * 3);
   private lastT = Number.NaN;
   private readonly smoothed: SensorFrame = createSensorFrame();
-  private readonly smoothing = Array.from({ length: SENSOR_SMOOTHING_STAGES }, () => new OneEuroFilter(SENSOR_JOINT_COUNT, { ...SENSOR_SMOOTHING }));
+  private readonly smoothing = new JointSmoothing(SENSOR_JOINT_COUNT, OUTPUT_SMOOTHING);
+  private readonly selectionFrame: SensorFrame = createSensorFrame();
+  private readonly selectionSmoothing = new JointSmoothing(SENSOR_JOINT_COUNT, SELECTION_SMOOTHING);
+  private readonly selectionObservation: CanonicalObservation = createCanonicalObservation();
 
   constructor(database: SegmentDatabase, config: Partial<SynthesisConfig> = {}, options: Partial<PipelineOptions> = {}) {
     this.proportions = new BodyProportions();
@@ -116,7 +133,8 @@ export class SynthesisPipeline {
   reset(): void {
     this.reliability.reset();
     this.filler.reset();
-    for (const stage of this.smoothing) stage.reset();
+    this.smoothing.reset();
+    this.selectionSmoothing.reset();
     this.lastT = Number.NaN;
   }
 
@@ -136,22 +154,12 @@ export class SynthesisPipeline {
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) this.reliable[j] = reliable[j] === 1 && (!this.config.privacy || PRIVACY_KEEP[j] === 1) ? 1 : 0;
     const judged = performance.now();
 
-    // The reliable joints, smoothed, drive the pose; a joint that was not reliable restarts its filter.
-    const smoothed = this.smoothed;
-    smoothed.confidences.set(frame.confidences);
-    smoothed.orientations.set(frame.orientations);
-    smoothed.orientationConfidences.set(frame.orientationConfidences);
-    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-      if (this.reliable[j]) {
-        this.smoothing[0].filter(j, frame.positions, smoothed.positions, dt);
-        for (let stage = 1; stage < this.smoothing.length; stage++) this.smoothing[stage].filter(j, smoothed.positions, smoothed.positions, dt);
-      } else {
-        for (const stage of this.smoothing) stage.reset(j);
-        for (let c = 0; c < 3; c++) smoothed.positions[j * 3 + c] = frame.positions[j * 3 + c];
-      }
-    }
-    toCanonical(smoothed, this.reliable, this.reliableObservation);
-    this.filler.step(this.reliableObservation, this.reliable, this.proportions, dt);
+    // The reliable joints, smoothed, drive the pose; a joint that was not reliable restarts its filters.
+    smoothInto(this.smoothed, frame, this.reliable, this.smoothing, dt);
+    smoothInto(this.selectionFrame, frame, this.reliable, this.selectionSmoothing, dt);
+    toCanonical(this.smoothed, this.reliable, this.reliableObservation);
+    toCanonical(this.selectionFrame, this.reliable, this.selectionObservation);
+    this.filler.step(this.reliableObservation, this.reliable, this.proportions, dt, this.selectionObservation);
     this.timings.reliabilityMs = judged - started;
     this.timings.fillerMs = performance.now() - judged;
 
@@ -163,4 +171,13 @@ export class SynthesisPipeline {
     out.segment = this.filler.segment;
     return out;
   }
+}
+
+/** Writes `frame` smoothed by `smoothing` (reliable joints only) into `out`. */
+function smoothInto(out: SensorFrame, frame: SensorFrame, reliable: Uint8Array, smoothing: JointSmoothing, dt: number): void {
+  out.confidences.set(frame.confidences);
+  out.orientations.set(frame.orientations);
+  out.orientationConfidences.set(frame.orientationConfidences);
+  smoothing.advance(dt);
+  for (let j = 0; j < SENSOR_JOINT_COUNT; j++) smoothing.filter(j, frame.positions, out.positions, dt, reliable[j] === 1);
 }

@@ -168,13 +168,14 @@ export class Synthesizer {
   /**
    * One output frame. `observation` must come from toCanonical with only the reliable joints
    * used (so boneSensed marks the reliable sensed bones); `reliableJoints` [15] is that mask.
+   * `selection` (the same joints, smoothed more) is the k-NN query when given; else `observation`.
    */
-  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: Proportions, dt: number): void {
+  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: Proportions, dt: number, selection: CanonicalObservation = observation): void {
     dt = dt > 0 && dt < 0.5 ? dt : 1 / this.fps;
     const sensed = observation.boneSensed;
     let mask = 0;
     for (let b = 0; b < BONE_COUNT; b++) if (sensed[b]) mask |= 1 << b;
-    if (this.segment < 0 || this.frame >= this.segmentStop || mask !== this.lastMask) this.select(observation);
+    if (this.segment < 0 || this.frame >= this.segmentStop || mask !== this.lastMask) this.select(selection);
     this.lastMask = mask;
 
     this.frames.local(this.frame, this.databaseLocal);

@@ -26,9 +26,11 @@ export interface PoseFiller {
   readonly segment: number;
   /**
    * One frame. `observation` comes from toCanonical with only the reliable joints used;
-   * `reliableJoints` [15] is that mask; dt in seconds. Allocates nothing.
+   * `reliableJoints` [15] is that mask; dt in seconds. `selection`, when given, is the same
+   * joints smoothed more heavily, for choosing what fills the rest (SynthesisPipeline's
+   * SELECTION_SMOOTHING). Allocates nothing.
    */
-  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: FillerProportions, dt: number): void;
+  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: FillerProportions, dt: number, selection?: CanonicalObservation): void;
   configure(config: Partial<SynthesisConfig>): void;
   reset(): void;
 }
