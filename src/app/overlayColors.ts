@@ -1,4 +1,4 @@
-import { SOURCE_REPLACED, SOURCE_SENSOR } from '../worker/messages';
+import { SOURCE_REPLACED, SOURCE_SENSOR } from '../synthesis/boneSource';
 
 /**
  * Colours of the skeleton overlay, after the paper's figure 3: where each joint's or bone's

@@ -1,7 +1,7 @@
 import type { AppStore } from '../client/appState';
 import type { RecordedUser } from '../recording/recordingTypes';
 import { PRIVACY_KEEP } from '../skeleton/sensorJoints';
-import type { SynthesisConfig } from '../worker/messages';
+import type { SynthesisConfig } from '../synthesis/synthesisConfig';
 import type { UserMessage } from './messageArea';
 import { describePrivacy, type PrivacyStatus } from './privacyStatus';
 

@@ -1,5 +1,6 @@
 import type { RecordedUser } from '../recording/recordingTypes';
-import type { FrameMessage, PoseMessage, ReadyMessage, SynthesisConfig, WorkerErrorCode, WorkerReply, WorkerRequest } from '../worker/messages';
+import type { FrameMessage, PoseMessage, ReadyMessage, WorkerErrorCode, WorkerReply, WorkerRequest } from '../worker/messages';
+import type { SynthesisConfig } from '../synthesis/synthesisConfig';
 
 /** The part of a Web Worker the client uses (a fake one in tests). */
 export interface WorkerLike {

@@ -3,7 +3,7 @@ import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKine
 import { PRIVACY_KEEP, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { canonicalToSensorPosition } from '../skeleton/sensorSpace';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
-import { DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from '../worker/messages';
+import { DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from './synthesisConfig';
 import { BodyProportions } from './bodyProportions';
 import { HoldFiller } from './holdFiller';
 import type { PoseFiller } from './poseFiller';

@@ -6,21 +6,15 @@ import { SENSOR_INDEX } from '../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { headingOf, removeHeading } from '../math/heading';
 import { multiplyInverseFirstFlat, multiplyInverseSecondFlat, multiplyQuaternionsFlat, quaternionToScaledAxis, scaledAxisToQuaternion } from '../math/quaternionLog';
-import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR, DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from '../worker/messages';
+import { DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from './synthesisConfig';
+import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from './boneSource';
+import type { FillerProportions } from './poseFiller';
 import type { CanonicalObservation } from './toCanonical';
 import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
 import { decayOffset } from './inertialization';
 import { FootLock } from './footLock';
-
-/** Person proportions as the synthesis needs them (BodyProportions provides them). */
-export interface Proportions {
-  /** [B×3] bone offsets scaled to the person, metres. */
-  readonly offsets: Float32Array;
-  /** Overall size relative to the canonical skeleton. */
-  readonly scale: number;
-}
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
@@ -170,7 +164,7 @@ export class Synthesizer {
    * used (so boneSensed marks the reliable sensed bones); `reliableJoints` [15] is that mask.
    * `selection` (the same joints, smoothed more) is the k-NN query when given; else `observation`.
    */
-  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: Proportions, dt: number, selection: CanonicalObservation = observation): void {
+  step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: FillerProportions, dt: number, selection: CanonicalObservation = observation): void {
     dt = dt > 0 && dt < 0.5 ? dt : 1 / this.fps;
     const sensed = observation.boneSensed;
     let mask = 0;
@@ -326,7 +320,7 @@ export class Synthesizer {
   }
 
   /** Root position: sensed hips, or hung under the sensed neck over the floor; inertialized. */
-  private place(observation: CanonicalObservation, reliable: Uint8Array, proportions: Proportions, continuous: boolean, dt: number): void {
+  private place(observation: CanonicalObservation, reliable: Uint8Array, proportions: FillerProportions, continuous: boolean, dt: number): void {
     const scale = proportions.scale;
     const root = this.rootTarget;
     this.frames.root(this.frame, this.databaseRoot, 0);
@@ -387,7 +381,7 @@ export class Synthesizer {
   }
 
   /** With the legs sensed the floor is under the feet. */
-  private observeFloorFromFeet(observation: CanonicalObservation, reliable: Uint8Array, proportions: Proportions): void {
+  private observeFloorFromFeet(observation: CanonicalObservation, reliable: Uint8Array, proportions: FillerProportions): void {
     const left = SENSOR_INDEX.leftFoot;
     const right = SENSOR_INDEX.rightFoot;
     if (!reliable[left] && !reliable[right]) return;
@@ -400,7 +394,7 @@ export class Synthesizer {
     this.floorKnown = true;
   }
 
-  private applyFootLock(observation: CanonicalObservation, proportions: Proportions, dt: number): void {
+  private applyFootLock(observation: CanonicalObservation, proportions: FillerProportions, dt: number): void {
     const legsFromSegment = !observation.boneSensed[BONE_INDEX.leftUpperLeg] || !observation.boneSensed[BONE_INDEX.rightUpperLeg];
     if (!legsFromSegment) {
       this.footLock.reset();

@@ -3,7 +3,7 @@ import { forwardKinematics } from '../skeleton/forwardKinematics';
 import { SENSED_BONES } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
 import { multiplyInverseFirstFlat, multiplyQuaternionsFlat } from '../math/quaternionLog';
-import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../worker/messages';
+import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from './boneSource';
 import type { FillerProportions, PoseFiller } from './poseFiller';
 import type { CanonicalObservation } from './toCanonical';
 

@@ -1,4 +1,4 @@
-import type { SynthesisConfig } from '../worker/messages';
+import type { SynthesisConfig } from './synthesisConfig';
 import type { CanonicalObservation } from './toCanonical';
 
 /** Person proportions as a filler needs them (BodyProportions provides them). */

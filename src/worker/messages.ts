@@ -1,3 +1,4 @@
+import type { SynthesisConfig } from '../synthesis/synthesisConfig';
 import type { RecordedUser } from '../recording/recordingTypes';
 
 /**
@@ -17,22 +18,6 @@ import type { RecordedUser } from '../recording/recordingTypes';
  *   pose     the synthesized canonical pose for one frame
  *   error    something failed; `code` is stable (see WorkerErrorCode), `message` says what and what to do
  */
-
-export interface SynthesisConfig {
-  /** Privacy mode: only head and arm joints are expected; the body is synthesized. */
-  privacy: boolean;
-  /** Number of candidate segments from the k-nearest-neighbour search. */
-  k: number;
-  /** Half-life of the inertialization offset decay, seconds. */
-  halfLife: number;
-}
-
-/**
- * Defaults. Half-life 0.15 s, measured with npm run eval:heldout (seed base 1000): against 0.1 s
- * it lowers the mixed-scenario filled error from 118.5 to 100.9 mm and privacy jitter from 1.53 to
- * 1.48 × the truth's; 0.2 s gains nothing more.
- */
-export const DEFAULT_SYNTHESIS_CONFIG: Readonly<SynthesisConfig> = Object.freeze({ privacy: false, k: 10, halfLife: 0.15 });
 
 /**
  * Exactly one of `database` and `databaseUrl`. With the URL the worker downloads the database
@@ -85,11 +70,6 @@ export interface ReadyMessage {
   frames: number;
   segments: number;
 }
-
-/** Where a bone's or joint's value came from, for the overlay (paper figure 3). */
-export const SOURCE_SENSOR = 0;
-export const SOURCE_REPLACED = 1;
-export const SOURCE_NEVER_SENSED = 2;
 
 export interface PoseMessage {
   type: 'pose';

@@ -5,7 +5,8 @@ import { createSensorFrame, sensorFrameFromUser } from '../synthesis/sensorFrame
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { DatabaseDownloadError, downloadSegmentDatabase } from './downloadSegmentDatabase';
-import type { PoseMessage, SynthesisConfig, WorkerErrorCode, WorkerReply, WorkerRequest } from './messages';
+import type { PoseMessage, WorkerErrorCode, WorkerReply, WorkerRequest } from './messages';
+import type { SynthesisConfig } from '../synthesis/synthesisConfig';
 
 /** Posts a reply with an optional transfer list (the worker's postMessage, or a test's). */
 export type PostReply = (reply: WorkerReply, transfer?: Transferable[]) => void;

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { boneOverlaySource, jointOverlaySource, OVERLAY_COLORS, OVERLAY_CSS_COLORS } from '../../src/app/overlayColors';
-import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/worker/messages';
+import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/synthesis/boneSource';
 
 describe('overlay colours', () => {
   it('must map bone sources as in figure 3: sensor, replaced, never sensed', () => {

@@ -4,7 +4,7 @@ import type { UserMessage } from '../../src/app/messageArea';
 import { PrivacyMode } from '../../src/app/privacyMode';
 import { describePrivacy, type PrivacyStatus } from '../../src/app/privacyStatus';
 import type { RecordedJoint } from '../../src/recording/recordingTypes';
-import type { SynthesisConfig } from '../../src/worker/messages';
+import type { SynthesisConfig } from '../../src/synthesis/synthesisConfig';
 
 const INITIAL: AppState = { ui: true, overlay: false, stats: false, mirror: false, framing: 'full', privacy: false, background: { kind: 'room' } };
 

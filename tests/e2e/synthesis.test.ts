@@ -6,7 +6,7 @@ import { OVERLAY_COLORS, type OverlaySource } from '../../src/app/overlayColors'
 import type { HotenDebugHook } from '../../src/app/debugHook';
 import { BONE_INDEX, type CanonicalBoneName } from '../../src/skeleton/canonicalSkeleton';
 import { PRIVACY_KEEP } from '../../src/skeleton/sensorJoints';
-import { SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/worker/messages';
+import { SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/synthesis/boneSource';
 import { buildAppOnce, REPO_ROOT } from './appBuild';
 import { SCREENSHOT_FOLDER } from './screenshotFolder';
 import { type AppPage, openApp } from './appPage';

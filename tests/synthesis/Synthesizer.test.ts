@@ -3,7 +3,7 @@ import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../../src/skeleton/canonic
 import { PRIVACY_KEEP, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { Synthesizer } from '../../src/synthesis/Synthesizer';
 import { toCanonical, createCanonicalObservation } from '../../src/synthesis/toCanonical';
-import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/worker/messages';
+import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/synthesis/boneSource';
 import { restClip, sinusoidalClip } from '../motion/canonicalClips';
 import { axisAngle } from '../math/quaternionHelpers';
 import { databaseFrom, sensorFrameOfPose, smallDatabase } from './synthesisTestKit';
