@@ -15,6 +15,7 @@ import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
 import { decayOffset } from './inertialization';
 import { FootLock } from './footLock';
+import { LimbReach } from './limbReach';
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
@@ -80,6 +81,7 @@ export class Synthesizer {
   private readonly search: SegmentSearch;
   private readonly connection: ConnectionSearch;
   private readonly footLock = new FootLock();
+  private readonly limbReach = new LimbReach(BONE_COUNT);
   private readonly fps: number;
   private segmentStop = 0;
   private lastFrame = -1;
@@ -153,6 +155,7 @@ export class Synthesizer {
     this.rootOffset.fill(0);
     this.rootVelocity.fill(0);
     this.footLock.reset();
+    this.limbReach.reset();
     for (let b = 0; b < BONE_COUNT; b++) {
       this.rotations.set([0, 0, 0, 1], b * 4);
       this.previousOutput.set([0, 0, 0, 1], b * 4);
@@ -177,6 +180,8 @@ export class Synthesizer {
     this.targetsAndOutput(observation, continuous, dt);
     this.place(observation, reliableJoints, proportions, continuous, dt);
     this.applyFootLock(observation, proportions, dt);
+    // A limb whose middle joint is unreliable still reaches its reliable end (limbReach.ts).
+    this.limbReach.apply(reliableJoints, observation.jointPositions, this.rotations, this.rootPosition, proportions.offsets, proportions.scale, dt, this.positions);
     this.pushHistory();
 
     for (let b = 0; b < BONE_COUNT; b++) this.boneSource[b] = sensed[b] ? SOURCE_SENSOR : SENSABLE[b] ? SOURCE_REPLACED : SOURCE_NEVER_SENSED;
