@@ -16,6 +16,7 @@ import { ConnectionSearch, type Connection } from './connectionSearch';
 import { decayOffset } from './inertialization';
 import { FootLock } from './footLock';
 import { LimbReach } from './limbReach';
+import { AIM_CHILD, AIM_JOINT, aimBone } from './sensedDirections';
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
@@ -104,6 +105,10 @@ export class Synthesizer {
 
   private readonly databaseLocal = new Float32Array(BONE_COUNT * 4);
   private readonly target = new Float32Array(BONE_COUNT * 4);
+  /** [B×4] sensed world rotations aimed at their joints from the drawn skeleton (sensedDirections.ts). */
+  private readonly aimed = new Float32Array(BONE_COUNT * 4);
+  /** [B×3] the output's joints as drawn while the targets are computed, metres. */
+  private readonly drawnJoints = new Float32Array(BONE_COUNT * 3);
   private readonly previousTarget = new Float32Array(BONE_COUNT * 4);
   private readonly previousOutput = new Float32Array(BONE_COUNT * 4);
   private readonly world = new Float32Array(BONE_COUNT * 4);
@@ -177,7 +182,7 @@ export class Synthesizer {
 
     this.frames.local(this.frame, this.databaseLocal);
     const continuous = this.frame === this.lastFrame + 1;
-    this.targetsAndOutput(observation, continuous, dt);
+    this.targetsAndOutput(observation, reliableJoints, proportions, continuous, dt);
     this.place(observation, reliableJoints, proportions, continuous, dt);
     this.applyFootLock(observation, proportions, dt);
     // A limb whose middle joint is unreliable still reaches its reliable end (limbReach.ts).
@@ -224,7 +229,7 @@ export class Synthesizer {
   }
 
   /** Per-bone targets (sensor or segment), inertialized at switches, into rotations/world. */
-  private targetsAndOutput(observation: CanonicalObservation, continuous: boolean, dt: number): void {
+  private targetsAndOutput(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: FillerProportions, continuous: boolean, dt: number): void {
     const sensed = observation.boneSensed;
     const halfLife = this.config.halfLife;
     const s = this.scratch;
@@ -244,14 +249,24 @@ export class Synthesizer {
     else if (continuous && this.lastFrame >= 0) wantedHeading = this.outputHeading + (databaseHeading - this.frames.heading(this.lastFrame));
     removeHeading(this.databaseLocal, hips * 4, databaseHeading - wantedHeading, this.databaseLocal, hips * 4);
 
+    // The output's joints as drawn so far (parents first), from the sensed root: where each bone starts.
+    const aiming = observation.rootSensed && observation.boneSensed[hips] === 1;
+    if (aiming) for (let c = 0; c < 3; c++) this.drawnJoints[c] = observation.rootPosition[c];
     for (let b = 0; b < BONE_COUNT; b++) {
       const parent = BONE_PARENT[b];
       const o = b * 4;
+      if (aiming && parent >= 0) drawnJoint(this.world, parent, proportions.offsets, b, this.drawnJoints);
       const directionOnly = sensed[b] === 1 && observation.boneDirectionOnly[b] === 1 && parent >= 0;
       const key = !sensed[b] ? this.segment : directionOnly ? DIRECTION_KEY - this.segment : SENSOR_KEY;
       if (directionOnly) this.directionTarget(observation, b);
       else if (sensed[b]) {
-        if (parent < 0) copyRotations(observation.worldRotations, o, this.target, o, 1);
+        const aim = AIM_JOINT[b];
+        if (aim >= 0 && aiming && reliableJoints[aim] === 1 && parent >= 0) {
+          // Aim from where the output draws the bone at the sensed joint (sensedDirections.ts).
+          copyRotations(observation.worldRotations, o, this.aimed, o, 1);
+          aimBone(this.aimed, b, proportions.offsets, AIM_CHILD[b] * 3, this.drawnJoints, b * 3, observation.jointPositions, aim * 3);
+          multiplyInverseFirstFlat(this.world, parent * 4, this.aimed, o, this.target, o);
+        } else if (parent < 0) copyRotations(observation.worldRotations, o, this.target, o, 1);
         else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.target, o);
       } else {
         copyRotations(this.databaseLocal, o, this.target, o, 1);
@@ -419,4 +434,14 @@ export class Synthesizer {
     for (let b = 0; b < BONE_COUNT; b++) removeHeading(this.world, b * 4, heading, this.history, b * 4);
     this.historyCount = Math.min(CONNECTION_HISTORY, this.historyCount + 1);
   }
+}
+
+const jointOffset = new Vector3();
+const parentRotation = new Quaternion();
+
+/** positions[bone] = positions[parent] + world[parent] · offsets[bone] (metres). */
+function drawnJoint(world: Float32Array, parent: number, offsets: Float32Array, bone: number, positions: Float32Array): void {
+  parentRotation.fromArray(world as unknown as number[], parent * 4);
+  jointOffset.fromArray(offsets as unknown as number[], bone * 3).applyQuaternion(parentRotation);
+  for (let c = 0; c < 3; c++) positions[bone * 3 + c] = positions[parent * 3 + c] + jointOffset.getComponent(c);
 }
