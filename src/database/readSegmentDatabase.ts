@@ -18,12 +18,24 @@ import {
   type SegmentDatabaseMeta,
 } from './segmentsFormat';
 
+const KNOWN_TAGS: ReadonlySet<string> = new Set(Object.values(BLOCKS).map((spec) => spec.tag));
+
+/** Throws BAD_VALUE naming the first value of a float block that is not finite (or negative, when `nonNegative`). */
+function checkFinite(values: Float32Array, tag: string, cols: number, nonNegative: boolean): void {
+  for (let i = 0; i < values.length; i++) {
+    const value = values[i];
+    if (Number.isFinite(value) && (!nonNegative || value >= 0)) continue;
+    throw new SegmentDatabaseError('BAD_VALUE', `block ${tag} row ${Math.floor(i / cols)} column ${i % cols} is ${value}, not a finite number${nonNegative ? ' ≥ 0' : ''}; rebuild it with npm run build:segments`);
+  }
+}
+
 /**
  * Reads segments.bin. Works in Node and in a Web Worker: ArrayBuffer in, typed-array views
  * out; the big blocks are not copied. (A Uint8Array whose byteOffset is not a multiple of 8,
  * e.g. a small pooled Node Buffer, is copied once to align the views.)
  * Checks magic, version, the skeleton, every block's type, shape and bounds against the
- * buffer, and the consistency of the ranges; throws SegmentDatabaseError with a stable code.
+ * buffer (each block listed once), the consistency of the ranges, and the float values the
+ * synthesis relies on (limits, priors: finite); throws SegmentDatabaseError with a stable code.
  */
 export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDatabase {
   let buffer: ArrayBuffer;
@@ -51,11 +63,14 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
   if (blockCount > 64) throw new SegmentDatabaseError('BAD_BLOCK', `segment database declares ${blockCount} blocks; at most 64 are allowed`);
   if (HEADER_BYTES + blockCount * BLOCK_ENTRY_BYTES > length) throw new SegmentDatabaseError('TRUNCATED', `segment database block table (${blockCount} entries) runs past the end of the ${length}-byte buffer`);
 
-  const found = new Map<string, { type: number; rows: number; cols: number; offset: number; bytes: number }>();
+  const found = new Map<string, { index: number; type: number; rows: number; cols: number; offset: number; bytes: number }>();
   for (let i = 0; i < blockCount; i++) {
     const at = HEADER_BYTES + i * BLOCK_ENTRY_BYTES;
     const tag = String.fromCharCode(...bytes.subarray(at, at + 4));
-    found.set(tag, { type: view.getUint32(at + 4, true), rows: view.getUint32(at + 8, true), cols: view.getUint32(at + 12, true), offset: view.getUint32(at + 16, true), bytes: view.getUint32(at + 20, true) });
+    // Two entries for one block would leave it to the reader which one counts; unknown tags are skipped whatever they repeat.
+    const earlier = found.get(tag);
+    if (earlier !== undefined && KNOWN_TAGS.has(tag)) throw new SegmentDatabaseError('BAD_BLOCK', `block table lists ${tag} twice (entries ${earlier.index} and ${i}); rebuild it with npm run build:segments`);
+    found.set(tag, { index: i, type: view.getUint32(at + 4, true), rows: view.getUint32(at + 8, true), cols: view.getUint32(at + 12, true), offset: view.getUint32(at + 16, true), bytes: view.getUint32(at + 20, true) });
   }
 
   const views = {} as Record<BlockName, Uint8Array | Int16Array | Int32Array | Float32Array>;
@@ -97,9 +112,11 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
   if (rows.segmentBoxes !== Math.ceil(segments / SEGMENTS_PER_BOX)) throw new SegmentDatabaseError('BAD_BLOCK', `block SBOX has ${rows.segmentBoxes} rows, expected ${Math.ceil(segments / SEGMENTS_PER_BOX)}`);
   if (rows.limits !== BONE_COUNT || rows.coverage !== BONE_COUNT) throw new SegmentDatabaseError('BAD_BLOCK', `blocks LIMT and DIRC need one row per bone (${BONE_COUNT})`);
   // JSON.parse accepts "null", numbers and arrays too: check for an object before reading fields.
-  if (meta === null || typeof meta !== 'object' || !(typeof meta.fps === 'number' && meta.fps > 0) || !Array.isArray(meta.clips) || meta.clips.length !== clips) {
-    throw new SegmentDatabaseError('BAD_VALUE', `block META must give fps > 0 and one name per clip (${clips})`);
+  // JSON reads 1e400 as Infinity, so "a number" is not enough for fps.
+  if (meta === null || typeof meta !== 'object' || !(Number.isFinite(meta.fps) && meta.fps > 0) || !Array.isArray(meta.clips) || meta.clips.length !== clips || !meta.clips.every((name) => typeof name === 'string')) {
+    throw new SegmentDatabaseError('BAD_VALUE', `block META must give a finite fps > 0 and one name per clip (${clips})`);
   }
+  if (clips === 0 || segments === 0) throw new SegmentDatabaseError('BAD_VALUE', `segment database has ${clips} clips and ${segments} segments, nothing to fill joints from; rebuild it with npm run build:segments`);
   const clipRanges = views.clipRanges as Int32Array;
   for (let c = 0; c < clips; c++) {
     const start = clipRanges[c * 2], stop = clipRanges[c * 2 + 1];
@@ -112,6 +129,10 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
       throw new SegmentDatabaseError('BAD_VALUE', `segment ${s} has range [${start}, ${stop}) that is not inside its clip ${clip}`);
     }
   }
+  // The synthesis reads these as rates, distances and rotations: NaN or a negative limit would silently switch a check off.
+  checkFinite(views.limits as Float32Array, BLOCKS.limits.tag, 4, true);
+  if (views.jumpLimits !== undefined) checkFinite(views.jumpLimits as Float32Array, BLOCKS.jumpLimits.tag, 1, true);
+  if (views.meanLocal !== undefined) checkFinite(views.meanLocal as Float32Array, BLOCKS.meanLocal.tag, 4, false);
   return {
     meta,
     frames,

@@ -230,6 +230,46 @@ describe('readSegmentDatabase', () => {
     expectReadError(withMeta('null'), 'BAD_VALUE', /block META/);
   });
 
+  it('must refuse a block table that lists a block twice with BAD_BLOCK, whichever entry is valid', () => {
+    const corrupt = copy();
+    // The CONT entry becomes a second ROOT entry: both ROOT entries are complete and in bounds.
+    corrupt.copyWithin(blockEntry(corrupt, 'CONT'), blockEntry(corrupt, 'ROOT'), blockEntry(corrupt, 'ROOT') + 24);
+    expectReadError(corrupt, 'BAD_BLOCK', /block table lists ROOT twice \(entries 1 and 2\)/);
+  });
+
+  it('must refuse rows whose byte length wraps 2^32 with BAD_BLOCK, not read a few bytes as billions of rows', () => {
+    const corrupt = copy();
+    const entry = blockEntry(corrupt, 'ROTQ');
+    const rows = Math.ceil(2 ** 32 / 110);
+    view(corrupt).setUint32(entry + 8, rows, true);
+    view(corrupt).setUint32(entry + 20, (rows * 110) % 2 ** 32, true);
+    expectReadError(corrupt, 'BAD_BLOCK', new RegExp(`block ROTQ says ${(rows * 110) % 2 ** 32} bytes for ${rows} × 110 elements`));
+  });
+
+  it('must refuse META whose fps overflows to Infinity or whose clip names are not strings with BAD_VALUE', () => {
+    expectReadError(withMeta('{"fps": 1e400, "clips": ["swing_a", "swing_b"]}'), 'BAD_VALUE', /finite fps > 0/);
+    expectReadError(withMeta('{"fps": 30, "clips": ["swing_a", 7]}'), 'BAD_VALUE', /one name per clip \(2\)/);
+  });
+
+  it('must refuse limits and priors that are NaN, infinite or negative with BAD_VALUE naming row and column', () => {
+    const withFloat = (source: Uint8Array, tag: string, index: number, value: number): Uint8Array => {
+      const corrupt = source.slice();
+      view(corrupt).setFloat32(view(corrupt).getUint32(blockEntry(corrupt, tag) + 16, true) + index * 4, value, true);
+      return corrupt;
+    };
+    expectReadError(withFloat(bytes, 'LIMT', 9, Number.NaN), 'BAD_VALUE', /block LIMT row 2 column 1 is NaN, not a finite number ≥ 0/);
+    expectReadError(withFloat(bytes, 'LIMT', 0, -1), 'BAD_VALUE', /block LIMT row 0 column 0 is -1/);
+    const meanLocal = new Float32Array(BONE_COUNT * 4).map((_, i) => (i % 4 === 3 ? 1 : 0));
+    const withPriors = writeSegmentDatabase({ ...content, meanLocal, jumpLimits: new Float32Array(SENSOR_JOINT_COUNT).fill(0.03) });
+    expectReadError(withFloat(withPriors, 'PRJL', 4, Number.POSITIVE_INFINITY), 'BAD_VALUE', /block PRJL row 4 column 0 is Infinity/);
+    expectReadError(withFloat(withPriors, 'PRML', 7, Number.NaN), 'BAD_VALUE', /block PRML row 1 column 3 is NaN, not a finite number;/);
+  });
+
+  it('must refuse a database without clips or segments with BAD_VALUE', () => {
+    const empty = { ...content, meta: { ...content.meta, clips: [] }, rotations: new Uint8Array(0), rootPositions: new Int16Array(0), contacts: new Uint8Array(0), clipRanges: new Int32Array(0), segmentRanges: new Int32Array(0), segmentMeans: new Uint8Array(0), segmentBoxes: new Float32Array(0) };
+    expectReadError(writeSegmentDatabase(empty), 'BAD_VALUE', /has 0 clips and 0 segments, nothing to fill joints from/);
+  });
+
   it('must read the content a fresh build writes', () => {
     // Guards the helpers above: the uncorrupted copy reads.
     expect(readSegmentDatabase(writeSegmentDatabase(smallContent())).segments).toBe(content.segmentRanges.length / 3);
