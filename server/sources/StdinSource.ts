@@ -1,6 +1,6 @@
 import type { Readable } from 'node:stream';
 import { RecordingError } from '../../src/recording/RecordingError';
-import { parseRecordingLine } from '../../src/recording/parseRecordingLine';
+import { MAX_RECORDING_LINE_BYTES, parseRecordingLine } from '../../src/recording/parseRecordingLine';
 import type { RecordingHeader } from '../../src/recording/recordingTypes';
 import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
 import { SourceError, type SkeletonSource, type SkeletonSourceEvents } from './SkeletonSource';
@@ -16,7 +16,7 @@ export interface StdinSourceOptions {
   input?: Readable;
   /** Name used in error messages (`stdin:12: users[0].id: ...`). Default 'stdin'. */
   name?: string;
-  /** Longest accepted line, bytes; longer lines are skipped. Default 1 MiB. */
+  /** Longest accepted line, bytes; longer lines are skipped. Default MAX_RECORDING_LINE_BYTES (1 MiB), as for files. */
   maxLineBytes?: number;
 }
 
@@ -26,7 +26,7 @@ const NEWLINE = 0x0a;
 export function createStdinSource(options: StdinSourceOptions = {}): SkeletonSource {
   const input = options.input ?? process.stdin;
   const name = options.name ?? 'stdin';
-  const maxLineBytes = options.maxLineBytes ?? 1024 * 1024;
+  const maxLineBytes = options.maxLineBytes ?? MAX_RECORDING_LINE_BYTES;
   let header: RecordingHeader = { format: 'skeleton-recording', version: 1, fps: 30, units: 'mm', joints: SENSOR_JOINTS, source: name };
   let running = false;
   let detach: (() => void) | undefined;

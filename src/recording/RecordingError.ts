@@ -10,9 +10,10 @@ import { CodedError } from '../errors/CodedError';
  *   NOT_MONOTONIC  a frame's `t` is smaller than the previous frame's
  *   NOT_FOUND      the file does not exist
  *   READ_FAILED    the file exists but could not be read (permissions, a directory, I/O)
+ *   LINE_TOO_LONG  a line is longer than the reader accepts (MAX_RECORDING_LINE_BYTES)
  *   WRITE_FAILED   the writer could not create or write its file
  */
-export type RecordingErrorCode = 'EMPTY' | 'BAD_JSON' | 'BAD_HEADER' | 'BAD_FIELD' | 'NOT_MONOTONIC' | 'NOT_FOUND' | 'READ_FAILED' | 'WRITE_FAILED';
+export type RecordingErrorCode = 'EMPTY' | 'BAD_JSON' | 'BAD_HEADER' | 'BAD_FIELD' | 'NOT_MONOTONIC' | 'NOT_FOUND' | 'READ_FAILED' | 'LINE_TOO_LONG' | 'WRITE_FAILED';
 
 /** Where a value came from: file name (as given by the caller), 1-based line, field path prefix. */
 export interface RecordingLocation {

@@ -89,7 +89,9 @@ export function formatHeaderLine(header: RecordingHeader): string {
     source: header.source,
   };
   for (const [key, value] of Object.entries(header.extra ?? {})) {
-    if (!(key in written)) written[key] = value;
+    // Own keys only, and defined rather than assigned: an extra key named "constructor" or
+    // "toString" is not a spec key, and one named "__proto__" must stay a key, not set a prototype.
+    if (!Object.hasOwn(written, key)) Object.defineProperty(written, key, { value, enumerable: true, writable: true, configurable: true });
   }
   return JSON.stringify(written);
 }

@@ -7,6 +7,12 @@ import { validateFrame, validateHeader } from './validateRecording';
  * out, or a RecordingError naming file, line and field. Pure (no Node imports).
  */
 
+/**
+ * Longest line the stream readers accept, bytes (1 MiB). A frame of the six users NiTE2 can
+ * track, with truth, is about 15 KB; a longer line is refused before it is held in memory.
+ */
+export const MAX_RECORDING_LINE_BYTES = 1024 * 1024;
+
 /** Where a line came from, plus the previous frame's `t` for the monotonic check. */
 export interface LineContext extends RecordingLocation {
   previousT?: number;
@@ -14,9 +20,42 @@ export interface LineContext extends RecordingLocation {
 
 export type ParsedLine = { kind: 'header'; header: RecordingHeader } | { kind: 'frame'; frame: RecordedFrame };
 
+/**
+ * Deepest nesting of arrays and objects in a line. A frame nests 6 levels (line, users, user,
+ * truth, positions, position) and a header's extra values at most MAX_EXTRA_DEPTH; deeper
+ * lines are refused before JSON.parse, which spends about 0.3 µs per level (a 1 MiB line of
+ * '[' would take a third of a second).
+ */
+export const MAX_LINE_DEPTH = 64;
+
+const OPEN_BRACKET = 0x5b;
+const OPEN_BRACE = 0x7b;
+const CLOSE_BRACKET = 0x5d;
+const CLOSE_BRACE = 0x7d;
+const QUOTE = 0x22;
+const BACKSLASH = 0x5c;
+
+/** Whether arrays and objects in the JSON text nest deeper than `limit` (brackets inside strings do not count). */
+function nestsDeeperThan(text: string, limit: number): boolean {
+  let depth = 0;
+  let inString = false;
+  for (let i = 0; i < text.length; i++) {
+    const code = text.charCodeAt(i);
+    if (inString) {
+      if (code === BACKSLASH) i++;
+      else if (code === QUOTE) inString = false;
+    } else if (code === QUOTE) inString = true;
+    else if (code === OPEN_BRACKET || code === OPEN_BRACE) {
+      if (++depth > limit) return true;
+    } else if (code === CLOSE_BRACKET || code === CLOSE_BRACE) depth--;
+  }
+  return false;
+}
+
 function parseJsonLine(text: string, location: RecordingLocation): unknown {
   // A trailing '\r' is what a CRLF file leaves after splitting on '\n'; JSON treats it as space.
   if (text.trim() === '') throw new RecordingError('BAD_JSON', location, '', 'empty line; every line must be one JSON object');
+  if (nestsDeeperThan(text, MAX_LINE_DEPTH)) throw new RecordingError('BAD_JSON', location, '', `arrays and objects nested deeper than ${MAX_LINE_DEPTH} levels; a frame needs 6`);
   try {
     return JSON.parse(text);
   } catch (error) {

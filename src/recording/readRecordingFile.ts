@@ -1,14 +1,21 @@
 import { open, type FileHandle } from 'node:fs/promises';
 import { createInterface, type Interface } from 'node:readline';
+import { pipeline, Transform } from 'node:stream';
 import { RecordingError } from './RecordingError';
-import { parseFrameLine, parseHeaderLine } from './parseRecordingLine';
+import { MAX_RECORDING_LINE_BYTES, parseFrameLine, parseHeaderLine } from './parseRecordingLine';
 import type { RecordedFrame, RecordingHeader } from './recordingTypes';
 
 /**
  * Streaming reader of skeleton-recording v1 files (Node only). The header is read and checked
  * when the file is opened; frames are then read one line at a time, so memory does not grow
- * with the length of the file. Every line is validated; the first bad one throws.
+ * with the length of the file, nor with the length of a line: one longer than maxLineBytes is
+ * refused (LINE_TOO_LONG) before it is held. Every line is validated; the first bad one throws.
  */
+
+export interface OpenRecordingOptions {
+  /** Longest accepted line, bytes, without its line break. Default MAX_RECORDING_LINE_BYTES (1 MiB). */
+  maxLineBytes?: number;
+}
 
 /** An open recording: its header, and its frames as an async iterable (iterate once). */
 export interface RecordingStream extends AsyncIterable<RecordedFrame> {
@@ -25,16 +32,61 @@ function toReadError(file: string, error: unknown): RecordingError {
   return new RecordingError('READ_FAILED', { file }, '', `cannot read the file (${detail})`);
 }
 
-/** Opens a recording and reads its header. Rejects with RecordingError (NOT_FOUND, EMPTY, BAD_HEADER, ...). */
-export async function openRecording(file: string): Promise<RecordingStream> {
+const LF = 0x0a;
+const CR = 0x0d;
+
+/**
+ * Passes bytes through until a line (split where readline splits: LF, CR LF or a lone CR) grows
+ * past `maxLineBytes`, then fails with LINE_TOO_LONG naming that line. Bytes before it pass, so
+ * the lines in front are read (and judged) first.
+ */
+function limitLineLength(file: string, maxLineBytes: number): Transform {
+  let line = 1;
+  let lineBytes = 0;
+  let previousWasCr = false;
+  return new Transform({
+    transform(chunk: Buffer, _encoding, done) {
+      let nextLf = chunk.indexOf(LF);
+      let nextCr = chunk.indexOf(CR);
+      for (let at = 0; at < chunk.length; ) {
+        const next = nextLf < 0 ? nextCr : nextCr < 0 ? nextLf : Math.min(nextLf, nextCr);
+        const end = next < 0 ? chunk.length : next;
+        if (end > at) {
+          lineBytes += end - at;
+          previousWasCr = false;
+        }
+        if (lineBytes > maxLineBytes) {
+          this.push(chunk.subarray(0, Math.max(0, end - lineBytes)));
+          done(new RecordingError('LINE_TOO_LONG', { file, line }, '', `line is longer than ${maxLineBytes} bytes; every line must be one frame, and a frame is a few kilobytes`));
+          return;
+        }
+        if (next < 0) break;
+        const isCr = next === nextCr;
+        if (isCr || !previousWasCr) line++;
+        previousWasCr = isCr;
+        lineBytes = 0;
+        at = next + 1;
+        if (isCr) nextCr = chunk.indexOf(CR, at);
+        else nextLf = chunk.indexOf(LF, at);
+      }
+      done(null, chunk);
+    },
+  });
+}
+
+/** Opens a recording and reads its header. Rejects with RecordingError (NOT_FOUND, EMPTY, BAD_HEADER, LINE_TOO_LONG, ...). */
+export async function openRecording(file: string, options: OpenRecordingOptions = {}): Promise<RecordingStream> {
   let handle: FileHandle;
   try {
     handle = await open(file, 'r');
   } catch (error) {
     throw toReadError(file, error);
   }
-  const input = handle.createReadStream({ encoding: 'utf8' });
-  const lines: Interface = createInterface({ input, crlfDelay: Infinity });
+  const input = handle.createReadStream();
+  const limited = limitLineLength(file, options.maxLineBytes ?? MAX_RECORDING_LINE_BYTES);
+  // Errors of either stream reach the line iterator through `limited`; the callback has nothing to add.
+  pipeline(input, limited, () => undefined);
+  const lines: Interface = createInterface({ input: limited, crlfDelay: Infinity });
   const iterator = lines[Symbol.asyncIterator]();
   let closed = false;
   const close = async (): Promise<void> => {
@@ -50,7 +102,7 @@ export async function openRecording(file: string): Promise<RecordingStream> {
       return await iterator.next();
     } catch (error) {
       await close();
-      throw toReadError(file, error);
+      throw error instanceof RecordingError ? error : toReadError(file, error);
     }
   };
 
@@ -98,8 +150,8 @@ export async function openRecording(file: string): Promise<RecordingStream> {
 }
 
 /** Reads a whole recording into memory (tests, evaluation). Rejects with the first RecordingError. */
-export async function readRecordingFile(file: string): Promise<{ header: RecordingHeader; frames: RecordedFrame[] }> {
-  const recording = await openRecording(file);
+export async function readRecordingFile(file: string, options: OpenRecordingOptions = {}): Promise<{ header: RecordingHeader; frames: RecordedFrame[] }> {
+  const recording = await openRecording(file, options);
   const frames: RecordedFrame[] = [];
   for await (const frame of recording) frames.push(frame);
   return { header: recording.header, frames };

@@ -19,6 +19,12 @@ const USER_STATES: ReadonlySet<string> = new Set<UserState>(['tracked', 'calibra
 const JOINT_STRIDE = 9;
 const PC_INDEX = 3;
 const QC_INDEX = 8;
+/**
+ * Deepest nesting of arrays and objects kept in an extra header key. The header is written
+ * back with JSON.stringify (the recorder), which recurses once per level and overflows the
+ * stack some thousands of levels down; no header needs more than a few.
+ */
+export const MAX_EXTRA_DEPTH = 32;
 
 export interface FrameValidationOptions {
   /** `t` of the previous frame of the same stream; a smaller `t` is NOT_MONOTONIC. */
@@ -64,8 +70,23 @@ export function validateHeader(value: unknown, location: RecordingLocation): Rec
     source: typeof value.source === 'string' ? value.source : '',
   };
   const extraKeys = Object.keys(value).filter((key) => !HEADER_KEYS.has(key));
+  for (const key of extraKeys) {
+    if (nestedDeeperThan(value[key], MAX_EXTRA_DEPTH)) fail(key, `nested deeper than ${MAX_EXTRA_DEPTH} levels; extra header values must be plain JSON a few levels deep`);
+  }
   if (extraKeys.length > 0) header.extra = Object.fromEntries(extraKeys.map((key) => [key, value[key]]));
   return header;
+}
+
+/** Whether arrays and objects in `value` nest more than `limit` levels (iterative: the value may be deeper than the stack). */
+function nestedDeeperThan(value: unknown, limit: number): boolean {
+  const stack: Array<{ value: unknown; depth: number }> = [{ value, depth: 0 }];
+  while (stack.length > 0) {
+    const { value: current, depth } = stack.pop()!;
+    if (typeof current !== 'object' || current === null) continue;
+    if (depth + 1 > limit) return true;
+    for (const child of Object.values(current)) stack.push({ value: child, depth: depth + 1 });
+  }
+  return false;
 }
 
 /** Validates one frame line's value. Throws BAD_FIELD or NOT_MONOTONIC. */

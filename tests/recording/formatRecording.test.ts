@@ -88,6 +88,15 @@ describe('formatRecording', () => {
     expect(back.users[0].joints[0]).toEqual([1e300, 0, 123456790, 1, 0, 0, 0, 1, 0]);
   });
 
+  it('must write back extra keys named like Object.prototype members', () => {
+    const text = `${JSON.stringify({ format: 'skeleton-recording', version: 1, fps: 30, units: 'mm', joints: SENSOR_JOINTS, source: 's' }).slice(0, -1)},"constructor":{"a":1},"toString":"x","__proto__":{"polluted":true}}`;
+    const header = parseHeaderLine(text);
+    const line = formatHeaderLine(header);
+    expect(line.endsWith(',"source":"s","constructor":{"a":1},"toString":"x","__proto__":{"polluted":true}}')).toBe(true);
+    expect(Object.keys(parseHeaderLine(line).extra ?? {})).toEqual(['constructor', 'toString', '__proto__']);
+    expect(({} as Record<string, unknown>).polluted).toBeUndefined();
+  });
+
   it('must write the header with extra keys after the spec keys', () => {
     const header = parseHeaderLine(JSON.stringify({ clip: 'x', format: 'skeleton-recording', version: 1, fps: 30, units: 'mm', joints: SENSOR_JOINTS, source: 's' }));
     const line = formatHeaderLine(header);

@@ -54,6 +54,22 @@ describe('parseHeaderLine', () => {
     expect(header.extra).toEqual({ clip: '14_05', seed: 3 });
   });
 
+  it('must refuse an extra key nested deeper than 32 levels, which the writer could not write back', () => {
+    const nested = (depth: number): string => '{"a":'.repeat(depth) + '0' + '}'.repeat(depth);
+    const line = (depth: number): string => `${JSON.stringify(HEADER).slice(0, -1)},"settings":${nested(depth)}}`;
+    expect(parseHeaderLine(line(32)).extra).toHaveProperty('settings');
+    expectError(() => parseHeaderLine(line(33), { file: 'take.skel.jsonl', line: 1 }), 'BAD_HEADER', 'take.skel.jsonl:1: settings: nested deeper than 32 levels; extra header values must be plain JSON a few levels deep');
+  });
+
+  it('must refuse a line nested deeper than 64 levels as BAD_JSON before parsing it, quickly', () => {
+    const started = performance.now();
+    expectError(() => parseRecordingLine('['.repeat(1024 * 1024), { file: 'a.skel.jsonl', line: 3 }), 'BAD_JSON', 'a.skel.jsonl:3: arrays and objects nested deeper than 64 levels; a frame needs 6');
+    expectError(() => parseHeaderLine(`${JSON.stringify(HEADER).slice(0, -1)},"x":${'{"a":'.repeat(100_000)}0${'}'.repeat(100_000)}}`), 'BAD_JSON', /nested deeper than 64 levels/);
+    expect(performance.now() - started).toBeLessThan(200);
+    // Brackets inside strings are text, not nesting.
+    expect(parseHeaderLine(JSON.stringify({ ...HEADER, source: '['.repeat(1000) + '\\"{'.repeat(100) })).source).toHaveLength(1300);
+  });
+
   const bad: [string, unknown, string][] = [
     ['format', { ...HEADER, format: 'skeleton' }, 'format: expected "skeleton-recording"'],
     ['missing format', { ...HEADER, format: undefined }, 'format: expected "skeleton-recording"'],

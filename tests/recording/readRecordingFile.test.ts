@@ -1,13 +1,13 @@
 import { afterAll, describe, expect, it } from 'vitest';
 import { RecordingError } from '../../src/recording/RecordingError';
-import { openRecording, readRecordingFile } from '../../src/recording/readRecordingFile';
+import { openRecording, type OpenRecordingOptions, readRecordingFile } from '../../src/recording/readRecordingFile';
 import { createTempDir, frameLine, HEADER_LINE } from './testFiles';
 
 const temp = createTempDir('reader');
 afterAll(() => temp.cleanup());
 
-async function readError(file: string): Promise<RecordingError> {
-  const error = await readRecordingFile(file).then(
+async function readError(file: string, options?: OpenRecordingOptions): Promise<RecordingError> {
+  const error = await readRecordingFile(file, options).then(
     () => undefined,
     (caught: unknown) => caught,
   );
@@ -78,6 +78,37 @@ describe('openRecording', () => {
     expect(missing.code).toBe('NOT_FOUND');
     expect(missing.message).toBe(`${temp.dir}/missing.skel.jsonl: file not found`);
     expect((await readError(temp.dir)).code).toBe('READ_FAILED');
+  });
+
+  it('must refuse a line longer than the limit with LINE_TOO_LONG naming it, after reading the lines before it', async () => {
+    // A valid frame of four users, over 1024 bytes.
+    const user = (JSON.parse(frameLine(66, 2)) as { users: object[] }).users[0];
+    const long = JSON.stringify({ t: 66, frame: 2, users: [1, 2, 3, 4].map((id) => ({ ...user, id })) });
+    expect(long.length).toBeGreaterThan(1024);
+    const file = temp.write('long.skel.jsonl', [HEADER_LINE, frameLine(0, 0), frameLine(33, 1), long, frameLine(99, 3)].join('\n'));
+    const error = await readError(file, { maxLineBytes: 1024 });
+    expect(error.code).toBe('LINE_TOO_LONG');
+    expect(error.message).toBe(`${file}:4: line is longer than 1024 bytes; every line must be one frame, and a frame is a few kilobytes`);
+    // A bad line in front of the long one is the error reported.
+    const badFirst = temp.write('bad-then-long.skel.jsonl', [HEADER_LINE, frameLine(0, 0).replace('"tracked"', '"dancing"'), long].join('\n'));
+    expect((await readError(badFirst, { maxLineBytes: 1024 })).code).toBe('BAD_FIELD');
+    // The same file reads with the default limit (1 MiB).
+    expect((await readRecordingFile(file)).frames.map((frame) => frame.frame)).toEqual([0, 1, 2, 3]);
+  });
+
+  it('must count CRLF as one line break and a lone CR as one when naming a long line', async () => {
+    const long = 'x'.repeat(3000);
+    const crlf = temp.write('long-crlf.skel.jsonl', [HEADER_LINE, frameLine(0, 0), long].join('\r\n'));
+    expect((await readError(crlf, { maxLineBytes: 2048 })).line).toBe(3);
+    const cr = temp.write('long-cr.skel.jsonl', [HEADER_LINE, frameLine(0, 0), frameLine(1, 1), long].join('\r'));
+    expect((await readError(cr, { maxLineBytes: 2048 })).line).toBe(4);
+  });
+
+  it('must refuse a 1 MiB line without a newline by its length, not hold it', async () => {
+    const file = temp.write('endless.skel.jsonl', `${HEADER_LINE}\n${'['.repeat(1024 * 1024 + 1)}`);
+    const error = await readError(file);
+    expect(error.code).toBe('LINE_TOO_LONG');
+    expect(error.line).toBe(2);
   });
 
   it('must accept a header without frames', async () => {

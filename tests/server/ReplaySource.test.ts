@@ -69,6 +69,11 @@ describe('ReplaySource', () => {
     expect(sink.frames).toHaveLength(0);
   });
 
+  it('must reject a file with a line over 1 MiB with SOURCE_INVALID naming the line', async () => {
+    const file = temp.write('long-line.skel.jsonl', [HEADER_LINE, frameLine(0, 0), 'x'.repeat(1024 * 1024 + 1), frameLine(66, 2)].join('\n'));
+    await expect(createReplaySource(file).start(collect().events)).rejects.toMatchObject({ code: 'SOURCE_INVALID', message: `${file}:3: line is longer than 1048576 bytes; every line must be one frame, and a frame is a few kilobytes` });
+  });
+
   it('must reject a header without frames, and a missing file with SOURCE_NOT_FOUND', async () => {
     const empty = temp.write('empty.skel.jsonl', HEADER_LINE + '\n');
     await expect(createReplaySource(empty).start(collect().events)).rejects.toMatchObject({ code: 'SOURCE_INVALID' });

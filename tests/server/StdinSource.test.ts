@@ -74,6 +74,18 @@ describe('StdinSource', () => {
     expect(messages[5]).toMatch(/^stdin:8: not valid JSON/);
   });
 
+  it('must report a header whose extra key is nested too deep to write back, and keep its own header', async () => {
+    const input = new PassThrough();
+    const sink = collect();
+    const source = createStdinSource({ input });
+    await source.start(sink.events);
+    input.end(`${HEADER_LINE.slice(0, -1)},"deep":${'['.repeat(40)}${']'.repeat(40)}}\n${frameLine(0, 0)}\n`);
+    await until(() => sink.ended === 1);
+    expect(sink.errors.map((error) => error.message)).toEqual(['stdin:1: deep: nested deeper than 32 levels; extra header values must be plain JSON a few levels deep (line skipped)']);
+    expect(source.header.source).toBe('stdin');
+    expect(sink.frames).toHaveLength(1);
+  });
+
   it('must keep memory bounded for a huge line without a newline', async () => {
     const input = new PassThrough();
     const sink = collect();
