@@ -1,4 +1,4 @@
-import { Group, type Object3D, type SkinnedMesh } from 'three';
+import { Group, LoadingManager, type Object3D, type SkinnedMesh } from 'three';
 import { type GLTF, GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { type VRM, VRMLoaderPlugin, VRMUtils } from '@pixiv/three-vrm';
 import { CANONICAL_BONES, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
@@ -6,6 +6,7 @@ import { AvatarError } from './avatarError';
 import { type AvatarBoneMapName, detectBoneMap, REQUIRED_HUMANOID_BONES } from './avatarBoneMaps';
 import { checkAvatarSize, detectAvatarContainer } from './avatarFormat';
 import { PoseRetarget, type RetargetBones } from './retarget';
+import { validateGltf } from './validateGltf';
 
 /** Where an avatar comes from: a URL (relative URLs resolve against the page), a picked File, or bytes. */
 export type AvatarSource = string | URL | Blob | ArrayBuffer;
@@ -55,7 +56,14 @@ export interface Avatar {
 export async function loadAvatar(source: AvatarSource, options: LoadAvatarOptions = {}): Promise<Avatar> {
   const { bytes, fileName, resourcePath } = await readSource(source, options);
   const container = detectAvatarContainer(bytes, fileName);
-  const loader = new GLTFLoader();
+  // GLTFLoader trusts the file: a node graph with a cycle, a huge declared count or a URI in a
+  // picked file would make it recurse, allocate or fetch; the checks refuse those first.
+  validateGltf(bytes, container, { what: describe(fileName), selfContained: resourcePath === '' });
+  // GLTFLoader logs a texture it cannot load and carries on without it; the manager hears of it.
+  const failedUrls: string[] = [];
+  const manager = new LoadingManager();
+  manager.onError = (url) => failedUrls.push(url);
+  const loader = new GLTFLoader(manager);
   loader.register((parser) => new VRMLoaderPlugin(parser));
   let gltf: GLTF;
   try {
@@ -68,7 +76,39 @@ export async function loadAvatar(source: AvatarSource, options: LoadAvatarOption
     );
   }
   const vrm = gltf.userData.vrm as VRM | undefined;
-  return vrm === undefined ? bindGltf(gltf) : bindVrm(vrm);
+  if (failedUrls.length > 0) {
+    VRMUtils.deepDispose(gltf.scene);
+    // Images inside the file are handed to the image loader as blob: (or data:) URLs.
+    const external = failedUrls.filter((url) => !url.startsWith('blob:') && !url.startsWith('data:'));
+    if (external.length === 0) throw new AvatarError('LOAD_FAILED', `Could not decode ${failedUrls.length === 1 ? 'an image' : `${failedUrls.length} images`} inside ${describe(fileName)}. Export it again with PNG or JPEG textures.`);
+    const shown = external.slice(0, 3).map((url) => `"${url.slice(0, 120)}"`).join(', ');
+    throw new AvatarError('LOAD_FAILED', `Could not load ${external.length === 1 ? 'a file' : `${external.length} files`} that ${describe(fileName)} refers to (${shown}). Put them next to it, or export it as .glb with textures inside.`);
+  }
+  try {
+    const avatar = vrm === undefined ? bindGltf(gltf) : bindVrm(vrm);
+    requireFiniteRestPose(avatar.object, describe(fileName));
+    return avatar;
+  } catch (error) {
+    VRMUtils.deepDispose(gltf.scene);
+    if (error instanceof AvatarError) throw error;
+    throw new AvatarError('LOAD_FAILED', `Could not set up the skeleton of ${describe(fileName)}: ${errorMessage(error)}. Export it again as glTF 2.0 or VRM with a humanoid skeleton.`, { cause: error });
+  }
+}
+
+/**
+ * Every node's rest world matrix must be finite: transforms can be finite one by one (a
+ * rotation of 1e308, a scale of 1e200 under another) and still overflow when composed, and a
+ * non-finite matrix makes every pose of the avatar NaN.
+ */
+function requireFiniteRestPose(root: Object3D, what: string): void {
+  root.updateMatrixWorld(true);
+  let overflowing: Object3D | undefined;
+  root.traverse((node) => {
+    if (overflowing === undefined && !node.matrixWorld.elements.every(Number.isFinite)) overflowing = node;
+  });
+  if (overflowing !== undefined) {
+    throw new AvatarError('LOAD_FAILED', `Could not place node "${overflowing.name}" of ${what}: its transforms (translation, rotation, scale) multiply to numbers beyond floating point. Fix the node's transform and export it again.`);
+  }
 }
 
 async function readSource(source: AvatarSource, options: LoadAvatarOptions): Promise<{ bytes: ArrayBuffer; fileName: string; resourcePath: string }> {
@@ -121,6 +161,13 @@ function bindVrm(vrm: VRM): Avatar {
     if (node !== null) bones[name] = node;
   }
   requireCoreBones(bones, 'VRM');
+  // The humanoid copies each pose onto the model's own bones and places the hips through their
+  // parent: a bone the extension names outside the scene has none, and every pose would throw.
+  for (const [name, bone] of Object.entries(vrm.humanoid.humanBones)) {
+    if (bone !== undefined && !isInside(bone.node, vrm.scene)) {
+      throw new AvatarError('NOT_HUMANOID', `The VRM humanoid's ${name} bone (node "${bone.node.name}") is not part of the model's scene. Fix the humanoid bone assignment and export again.`);
+    }
+  }
   prepareMeshes(vrm.scene);
   const retarget = new PoseRetarget(object, bones);
   return {
@@ -193,6 +240,11 @@ function prepareMeshes(root: Object3D): void {
     if ((node as SkinnedMesh).isSkinnedMesh) node.frustumCulled = false;
     if ((node as SkinnedMesh).isMesh) node.castShadow = true;
   });
+}
+
+function isInside(node: Object3D, root: Object3D): boolean {
+  for (let current: Object3D | null = node; current !== null; current = current.parent) if (current === root) return true;
+  return false;
 }
 
 function describe(fileName: string): string {

@@ -11,7 +11,7 @@ import { type Avatar, loadAvatar } from '../../src/render/loadAvatar';
 import { BONE_COUNT, BONE_INDEX, type CanonicalBoneName, REST_OFFSETS, REST_ROOT_POSITION } from '../../src/skeleton/canonicalSkeleton';
 import { forwardKinematics } from '../../src/skeleton/forwardKinematics';
 import { aPose, buildCodeAvatar, identityPose, setBoneRotation } from './fixtures/codeAvatar';
-import { humanoidGlb, nonHumanoidGlb } from './fixtures/humanoidGlb';
+import { editGlbJson, humanoidGlb, nonHumanoidGlb, splitGlb } from './fixtures/humanoidGlb';
 
 const avatarFile = readFileSync(resolve(__dirname, '../../public/avatar.glb'));
 const avatarBytes = (): ArrayBuffer => avatarFile.buffer.slice(avatarFile.byteOffset, avatarFile.byteOffset + avatarFile.byteLength) as ArrayBuffer;
@@ -60,12 +60,17 @@ async function expectCode(code: AvatarErrorCode, ...args: Parameters<typeof load
 
 describe('loadAvatar', () => {
   let server: Server;
+  /** What the server sends for /model.gltf. */
+  let missingGltf = '';
   let base: string;
   beforeAll(async () => {
     server = createServer((request, response) => {
       if (request.url === '/avatar.glb') {
         response.writeHead(200, { 'content-type': 'model/gltf-binary', 'content-length': avatarFile.byteLength });
         response.end(avatarFile);
+      } else if (request.url === '/model.gltf') {
+        response.writeHead(200, { 'content-type': 'model/gltf+json' });
+        response.end(missingGltf);
       } else {
         response.writeHead(404).end();
       }
@@ -158,6 +163,101 @@ describe('loadAvatar', () => {
     const missing = await expectCode('LOAD_FAILED', `${base}/missing.vrm`);
     expect(missing.message).toMatch(/404/);
     await expectCode('LOAD_FAILED', 'no-page-to-resolve-against.glb'); // Node has no location.href
+  });
+
+  type GltfJson = Record<string, any>;
+  /** The default avatar with its JSON changed. */
+  const editedAvatar = (edit: (json: GltfJson) => string | void): ArrayBuffer => editGlbJson(avatarBytes(), edit as (json: Record<string, unknown>) => string | void);
+
+  it('must refuse a node graph with a cycle or a node that is its own child with LOAD_FAILED, before three.js recurses on it', async () => {
+    const ownChild = await expectCode('LOAD_FAILED', editedAvatar((json) => void json.nodes[1].children.push(1)), { fileName: 'loop.glb' });
+    expect(ownChild.message).toMatch(/node 1 lists itself as its own child/);
+    // The hips (0) become the child of the right toes (21), at the end of the right leg.
+    const cycle = await expectCode('LOAD_FAILED', editedAvatar((json) => void (json.nodes[21].children = [0])), { fileName: 'loop.glb' });
+    expect(cycle.message).toMatch(/node 0 is its own ancestor \(0 → 18 → 19 → 20 → 21 → 0, parent to child\); the node hierarchy must be a tree/);
+    const twoParents = await expectCode('LOAD_FAILED', editedAvatar((json) => void (json.nodes[5].children = [2])), { fileName: 'twice.glb' });
+    expect(twoParents.message).toMatch(/node 2 is a child of both node 1 and node 5; each node may have one parent/);
+  });
+
+  it('must refuse a hierarchy deeper than 128 levels and more than 4096 nodes with LOAD_FAILED', async () => {
+    const chain = editedAvatar((json) => {
+      const first = json.nodes.length;
+      for (let i = 0; i < 200; i++) json.nodes.push(i < 199 ? { children: [first + i + 1] } : {});
+      json.nodes[0].children.push(first);
+    });
+    expect((await expectCode('LOAD_FAILED', chain, { fileName: 'deep.glb' })).message).toMatch(/levels below its root, deeper than the 128/);
+    const wide = editedAvatar((json) => void json.nodes.push(...Array.from({ length: 4096 }, () => ({}))));
+    expect((await expectCode('LOAD_FAILED', wide, { fileName: 'wide.glb' })).message).toMatch(/has 4119 nodes, more than the 4096/);
+  });
+
+  it('must refuse declared lengths and counts beyond the bytes that hold them with LOAD_FAILED, without allocating them', async () => {
+    const before = process.memoryUsage().arrayBuffers;
+    const zeroFilled = editedAvatar((json) => {
+      delete json.accessors[0].bufferView;
+      json.accessors[0].count = 2 ** 26; // 2^26 VEC3 floats: 768 MiB if allocated
+    });
+    expect((await expectCode('LOAD_FAILED', zeroFilled, { fileName: 'huge.glb' })).message).toMatch(/accessor 0 declares 67108864 elements without data/);
+    const counted = editedAvatar((json) => void (json.accessors[0].count = 2 ** 28));
+    expect((await expectCode('LOAD_FAILED', counted, { fileName: 'huge.glb' })).message).toMatch(/accessor 0 needs \d+ bytes for 268435456 elements, but its bufferView holds \d+/);
+    const buffer = editedAvatar((json) => void (json.buffers[0].byteLength = 2 ** 40));
+    expect((await expectCode('LOAD_FAILED', buffer, { fileName: 'huge.glb' })).message).toMatch(/buffer 0 declares 1099511627776 bytes, but the binary chunk holds 292400/);
+    const view = editedAvatar((json) => void (json.bufferViews[0].byteOffset = 0xfffffff0));
+    expect((await expectCode('LOAD_FAILED', view, { fileName: 'huge.glb' })).message).toMatch(/bufferView 0 \(bytes 4294967280–\d+\) runs past the end of its 292400-byte buffer/);
+    expect(process.memoryUsage().arrayBuffers - before).toBeLessThan(32 * 1024 * 1024);
+  });
+
+  it('must refuse images and buffers that point outside a picked file with LOAD_FAILED, fetching nothing', async () => {
+    const withImage = (uri: string) =>
+      editedAvatar((json) => {
+        json.images = [{ uri }];
+        json.textures = [{ source: 0 }];
+        json.materials[0].pbrMetallicRoughness = { baseColorTexture: { index: 0 } };
+      });
+    const missing = await expectCode('LOAD_FAILED', new File([withImage('missing.png')], 'dropped.glb'));
+    expect(missing.message).toMatch(/image 0 refers to the file "missing\.png", which is not inside this file/);
+    await expectCode('LOAD_FAILED', withImage(`${base}/avatar.glb`), { fileName: 'tracker.glb' });
+    const buffer = editedAvatar((json) => {
+      json.buffers.push({ uri: 'nothing.bin', byteLength: 16 });
+      json.bufferViews[0].buffer = 1;
+    });
+    expect((await expectCode('LOAD_FAILED', buffer, { fileName: 'split.glb' })).message).toMatch(/buffer 1 refers to the file "nothing\.bin"/);
+  });
+
+  it('must refuse skins and scenes that name nodes the file does not have with LOAD_FAILED', async () => {
+    const skin = editedAvatar((json) => void (json.skins[0].joints[3] = 999));
+    expect((await expectCode('LOAD_FAILED', skin, { fileName: 'skin.glb' })).message).toMatch(/skin 0\.joints\[3\] refers to node 999, which does not exist \(the file has 23\)/);
+    const scene = editedAvatar((json) => void (json.scenes[0].nodes = [0, 5]));
+    expect((await expectCode('LOAD_FAILED', scene, { fileName: 'scene.glb' })).message).toMatch(/scene 0\.nodes\[1\] is node 5, a child of node \d+, not a root/);
+  });
+
+  it('must refuse transforms that are not finite, or overflow when composed, with LOAD_FAILED', async () => {
+    const infinite = editedAvatar((json) => {
+      json.nodes[0].translation = [0.5, 1, 0];
+      return JSON.stringify(json).replace('[0.5,1,0]', '[1e400,1,0]');
+    });
+    expect((await expectCode('LOAD_FAILED', infinite, { fileName: 'far.glb' })).message).toMatch(/node 0\.translation is not 3 finite numbers/);
+    const overflowing = editedAvatar((json) => void (json.nodes[1].rotation = [1e308, 0, 0, 0]));
+    expect((await expectCode('LOAD_FAILED', overflowing, { fileName: 'far.glb' })).message).toMatch(/Could not place node "spine" of "far\.glb": its transforms .* multiply to numbers beyond floating point/);
+  });
+
+  it('must refuse a VRM whose humanoid names a bone outside its scene with NOT_HUMANOID', async () => {
+    const rig = buildCodeAvatar({ names: (bone) => `vrm_${bone}` });
+    const vrm = await humanoidGlb(rig, { vrm: 'vrm1', nodeName: (bone) => `vrm_${bone}` });
+    // The hips' node is moved out of the tree: a new node no scene lists takes its place in the humanoid.
+    const orphaned = editGlbJson(vrm, (json: GltfJson) => {
+      json.nodes.push({ name: 'loose' });
+      json.extensions.VRMC_vrm.humanoid.humanBones.leftEye = { node: json.nodes.length - 1 };
+    });
+    expect((await expectCode('NOT_HUMANOID', orphaned, { fileName: 'loose.vrm' })).message).toMatch(/leftEye bone \(node "loose"\) is not part of the model's scene/);
+  });
+
+  it('must report a .gltf next to a missing buffer with LOAD_FAILED', async () => {
+    const { json } = splitGlb(avatarBytes());
+    const buffers = json.buffers as Array<Record<string, unknown>>;
+    buffers[0].uri = 'avatar-missing.bin';
+    missingGltf = JSON.stringify(json);
+    const error = await expectCode('LOAD_FAILED', `${base}/model.gltf`);
+    expect(error.message).toMatch(/model\.gltf/);
   });
 
   it('must refuse files over the size limit with TOO_LARGE before parsing them', async () => {
