@@ -1,6 +1,5 @@
 import type { RecordedFrame, RecordedJoint, RecordingHeader } from '../src/recording/recordingTypes';
-import { SENSOR_JOINTS } from '../src/skeleton/sensorJoints';
-import type { SkeletonSource, SkeletonSourceEvents } from './sources/SkeletonSource';
+import { guardEvents, sourceHeader, type SkeletonSource, type SkeletonSourceEvents } from './sources/SkeletonSource';
 
 /**
  * A source that makes frames up: one user standing at z = 2000 mm, every joint swaying on a
@@ -32,7 +31,7 @@ const REST: readonly (readonly [number, number, number])[] = [
 export function createSyntheticSource(options: SyntheticSourceOptions = {}): SyntheticSource {
   const fps = options.fps ?? 30;
   const clock = options.clock ?? (() => performance.timeOrigin + performance.now());
-  const header: RecordingHeader = { format: 'skeleton-recording', version: 1, fps, units: 'mm', joints: SENSOR_JOINTS, source: `synthetic ${fps} fps` };
+  const header: RecordingHeader = sourceHeader(`synthetic ${fps} fps`, fps);
   let startedAt = Number.NaN;
   let timer: NodeJS.Timeout | undefined;
 
@@ -51,7 +50,8 @@ export function createSyntheticSource(options: SyntheticSourceOptions = {}): Syn
     get startedAt() {
       return startedAt;
     },
-    async start(events: SkeletonSourceEvents): Promise<void> {
+    async start(given: SkeletonSourceEvents): Promise<void> {
+      const events = guardEvents(given);
       startedAt = clock();
       const interval = 1000 / fps;
       let index = 0;

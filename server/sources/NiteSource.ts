@@ -1,13 +1,12 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import type { RecordingHeader } from '../../src/recording/recordingTypes';
-import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
 import { NITE_STATUS, niteStatusName } from '../nite2/niteConstants';
 import { loadNiteLibrary, type NiteLibrary, type NiteTracker } from '../nite2/loadNiteLibrary';
 import { niteOptionsFromEnv, type NiteSourceOptions } from '../nite2/niteSourceOptions';
 import { NiteUserLifecycle } from '../nite2/niteUserLifecycle';
 import { readUserTrackerFrame, type NiteFrame } from '../nite2/readUserTrackerFrame';
-import { type SkeletonSource, type SkeletonSourceEvents, SourceError } from './SkeletonSource';
+import { guardEvents, type SkeletonSource, type SkeletonSourceEvents, SourceError, sourceHeader, toSourceError } from './SkeletonSource';
 
 /** NiTE2 tracks at the depth stream's rate: 30 fps on Kinect v1, Xtion and Astra. */
 const NITE_FPS = 30;
@@ -47,7 +46,7 @@ class NiteSource implements SkeletonSource {
     private readonly libraryPath: string | undefined,
     private readonly options: NiteSourceOptions,
   ) {
-    this.currentHeader = makeHeader(`NiTE2 live sensor (${libraryPath ?? 'libNiTE2.so, searched'})`);
+    this.currentHeader = sourceHeader(`NiTE2 live sensor (${libraryPath ?? 'libNiTE2.so, searched'})`, NITE_FPS);
   }
 
   get header(): RecordingHeader {
@@ -58,8 +57,10 @@ class NiteSource implements SkeletonSource {
     if (this.startPromise !== null || this.stopRequested) {
       return Promise.reject(new SourceError('SOURCE_FAILED', 'the NiTE2 source was already started or stopped; create a new one'));
     }
-    this.events = events;
-    this.startPromise = this.openOrClean(events);
+    // A consumer's exception in onFrame is reported, not allowed to stop the sensor.
+    const guarded = guardEvents(events);
+    this.events = guarded;
+    this.startPromise = this.openOrClean(guarded);
     return this.startPromise;
   }
 
@@ -73,7 +74,7 @@ class NiteSource implements SkeletonSource {
     try {
       await this.open(events);
     } catch (error) {
-      const failure = asSourceError(error);
+      const failure = toSourceError(error);
       try {
         await this.closeNite();
       } catch (closeError) {
@@ -89,9 +90,7 @@ class NiteSource implements SkeletonSource {
     this.lifecycle = new NiteUserLifecycle(axes);
     const library = loadNiteLibrary(this.libraryPath);
     this.library = library;
-    this.currentHeader = makeHeader(
-      `NiTE2 live sensor (${library.path}; mirror ${axes.mirror ? 'on' : 'off'}, swapSides ${axes.swapSides ? 'on' : 'off'})`,
-    );
+    this.currentHeader = sourceHeader(`NiTE2 live sensor (${library.path}; mirror ${axes.mirror ? 'on' : 'off'}, swapSides ${axes.swapSides ? 'on' : 'off'})`, NITE_FPS);
 
     const initStatus = await library.initialize();
     if (initStatus !== NITE_STATUS.OK) {
@@ -156,19 +155,10 @@ class NiteSource implements SkeletonSource {
         // NiTE timestamps are microseconds; t is ms since the first frame and must never
         // decrease (a replayed .oni file restarts its clock), so it holds at the last value.
         lastT = Math.max(lastT, Number(decoded.timestamp - firstTimestamp) / MICROSECONDS_PER_MILLISECOND);
-        this.emit(events, { t: lastT, frame: decoded.frameIndex, users: update.users });
+        events.onFrame({ t: lastT, frame: decoded.frameIndex, users: update.users });
       }
     } catch (error) {
-      events.onError(error instanceof SourceError ? error : new SourceError('SOURCE_FAILED', `NiTE2 reading failed: ${messageOf(error)}`));
-    }
-  }
-
-  /** A consumer's exception is reported, not allowed to stop the sensor. */
-  private emit(events: SkeletonSourceEvents, frame: Parameters<SkeletonSourceEvents['onFrame']>[0]): void {
-    try {
-      events.onFrame(frame);
-    } catch (error) {
-      events.onError(new SourceError('SOURCE_FAILED', `onFrame threw on frame ${frame.frame}: ${messageOf(error)}`));
+      events.onError(toSourceError(error, 'NiTE2 reading failed'));
     }
   }
 
@@ -182,7 +172,7 @@ class NiteSource implements SkeletonSource {
     if (loop !== null && !(await finishesWithin(loop, this.options.stopTimeoutMs ?? DEFAULT_STOP_TIMEOUT_MS))) {
       // Shutting NiTE down under a blocked read can crash it: shut down when the read returns.
       const events = this.events;
-      void loop.then(() => this.closeNite()).catch((error: unknown) => events?.onError(asSourceError(error)));
+      void loop.then(() => this.closeNite()).catch((error: unknown) => events?.onError(toSourceError(error)));
       throw new SourceError(
         'SOURCE_FAILED',
         `niteReadUserTrackerFrame did not return within ${this.options.stopTimeoutMs ?? DEFAULT_STOP_TIMEOUT_MS} ms; ` +
@@ -212,10 +202,6 @@ class NiteSource implements SkeletonSource {
   }
 }
 
-function makeHeader(source: string): RecordingHeader {
-  return { format: 'skeleton-recording', version: 1, fps: NITE_FPS, units: 'mm', joints: SENSOR_JOINTS, source };
-}
-
 /** NiTE resolves NiTE.ini and its NiTE2/ data folder against the working directory. */
 function setupHint(): string {
   const cwd = process.cwd();
@@ -236,9 +222,6 @@ async function finishesWithin(promise: Promise<void>, ms: number): Promise<boole
   }
 }
 
-function asSourceError(error: unknown): SourceError {
-  return error instanceof SourceError ? error : new SourceError('SOURCE_FAILED', messageOf(error));
-}
 
 function messageOf(error: unknown): string {
   return error instanceof Error ? error.message : String(error);

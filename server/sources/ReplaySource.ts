@@ -1,8 +1,7 @@
 import { RecordingError } from '../../src/recording/RecordingError';
 import { openRecording, type RecordingStream } from '../../src/recording/readRecordingFile';
 import type { RecordedFrame, RecordingHeader } from '../../src/recording/recordingTypes';
-import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
-import { SourceError, type SkeletonSource, type SkeletonSourceEvents } from './SkeletonSource';
+import { guardEvents, sourceHeader, toSourceError, type SkeletonSource, type SkeletonSourceEvents } from './SkeletonSource';
 
 /**
  * Plays a skeleton-recording v1 file with its recorded timing: each frame is emitted at its
@@ -17,19 +16,11 @@ export interface ReplaySourceOptions {
   loop?: boolean;
 }
 
-function toSourceError(error: unknown): SourceError {
-  if (error instanceof RecordingError) {
-    return new SourceError(error.code === 'NOT_FOUND' ? 'SOURCE_NOT_FOUND' : 'SOURCE_INVALID', error.message);
-  }
-  return new SourceError('SOURCE_FAILED', error instanceof Error ? error.message : String(error));
-}
-
-
 /** Creates a replay source for `file` (a skeleton-recording v1 path). */
 export function createReplaySource(file: string, options: ReplaySourceOptions = {}): SkeletonSource {
   const loop = options.loop ?? true;
   // Until start() has read the file, the header is a placeholder naming the file.
-  let header: RecordingHeader = { format: 'skeleton-recording', version: 1, fps: 30, units: 'mm', joints: SENSOR_JOINTS, source: `replay of ${file}` };
+  let header: RecordingHeader = sourceHeader(`replay of ${file}`);
   let running = false;
   let current: RecordingStream | undefined;
   let timer: NodeJS.Timeout | undefined;
@@ -90,8 +81,9 @@ export function createReplaySource(file: string, options: ReplaySourceOptions = 
     get header() {
       return header;
     },
-    async start(events: SkeletonSourceEvents): Promise<void> {
+    async start(given: SkeletonSourceEvents): Promise<void> {
       if (running) return;
+      const events = guardEvents(given);
       let range: { firstT: number; lastT: number; count: number };
       try {
         range = await validate();

@@ -2,8 +2,7 @@ import type { Readable } from 'node:stream';
 import { RecordingError } from '../../src/recording/RecordingError';
 import { MAX_RECORDING_LINE_BYTES, parseRecordingLine } from '../../src/recording/parseRecordingLine';
 import type { RecordingHeader } from '../../src/recording/recordingTypes';
-import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
-import { SourceError, type SkeletonSource, type SkeletonSourceEvents } from './SkeletonSource';
+import { guardEvents, SourceError, sourceHeader, type SkeletonSource, type SkeletonSourceEvents } from './SkeletonSource';
 
 /**
  * Frames piped in as JSON lines in the skeleton-recording v1 format. The first line may be
@@ -27,7 +26,7 @@ export function createStdinSource(options: StdinSourceOptions = {}): SkeletonSou
   const input = options.input ?? process.stdin;
   const name = options.name ?? 'stdin';
   const maxLineBytes = options.maxLineBytes ?? MAX_RECORDING_LINE_BYTES;
-  let header: RecordingHeader = { format: 'skeleton-recording', version: 1, fps: 30, units: 'mm', joints: SENSOR_JOINTS, source: name };
+  let header: RecordingHeader = sourceHeader(name);
   let running = false;
   let detach: (() => void) | undefined;
 
@@ -35,9 +34,10 @@ export function createStdinSource(options: StdinSourceOptions = {}): SkeletonSou
     get header() {
       return header;
     },
-    async start(events: SkeletonSourceEvents): Promise<void> {
+    async start(given: SkeletonSourceEvents): Promise<void> {
       if (running) return;
       running = true;
+      const events = guardEvents(given);
       let lineNumber = 0;
       let previousT: number | undefined;
       // Bytes of the line being assembled; split on '\n' bytes, which never occur inside a UTF-8 sequence.

@@ -43,6 +43,23 @@ describe('ReplaySource', () => {
     await source.stop();
   });
 
+  it('must keep playing when its consumer throws on a frame, and report each throw', async () => {
+    const file = temp.write('throwing.skel.jsonl', [HEADER_LINE, frameLine(0, 0), frameLine(20, 1), frameLine(40, 2)].join('\n'));
+    const source = createReplaySource(file, { loop: false });
+    const sink = collect();
+    await source.start({
+      ...sink.events,
+      onFrame: (frame) => {
+        sink.events.onFrame(frame);
+        if (frame.frame === 1) throw new Error('viewer bug');
+      },
+    });
+    await until(() => sink.ended === 1, 2000, 'end');
+    expect(sink.frames.map(({ frame }) => frame.frame)).toEqual([0, 1, 2]);
+    expect(sink.errors).toEqual([expect.objectContaining({ code: 'SOURCE_FAILED', message: 'onFrame threw on frame 1: viewer bug' })]);
+    await source.stop();
+  });
+
   it('must loop with t and frame continuing across loops', async () => {
     const source = createReplaySource('tests/fixtures/tiny/tiny.skel.jsonl');
     const sink = collect();

@@ -36,6 +36,22 @@ describe('StdinSource', () => {
     expect(sink.errors).toEqual([]);
   });
 
+  it('must not let its consumer\'s exception escape into the stream, and keep reading', async () => {
+    const input = new PassThrough();
+    const sink = collect();
+    await createStdinSource({ input }).start({
+      ...sink.events,
+      onFrame: (frame) => {
+        sink.events.onFrame(frame);
+        if (frame.frame === 0) throw new Error('viewer bug');
+      },
+    });
+    input.end(frameLine(0, 0) + '\n' + frameLine(1, 1) + '\n');
+    await until(() => sink.ended === 1);
+    expect(sink.frames.map((frame) => frame.frame)).toEqual([0, 1]);
+    expect(sink.errors).toEqual([expect.objectContaining({ code: 'SOURCE_FAILED', message: 'onFrame threw on frame 0: viewer bug' })]);
+  });
+
   it('must accept a frame as the first line', async () => {
     const input = new PassThrough();
     const sink = collect();
