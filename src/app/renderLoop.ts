@@ -7,7 +7,7 @@ import type { PoseMessage } from '../worker/messages';
 import type { FrameStats } from './frameStats';
 import { markMilestone } from './milestones';
 import { FIRST_POSE_GRACE_MS } from './startupTiming';
-import type { OverlayLegend } from './overlayLegend';
+import type { LegendPrivacy, OverlayLegend } from './overlayLegend';
 import { PoseInterpolator } from './poseInterpolator';
 import { RootPlacement } from './rootPlacement';
 import type { SkeletonOverlay } from './skeletonOverlay';
@@ -36,6 +36,16 @@ export interface AvatarSource {
   readonly current: Avatar | null;
 }
 
+/** The privacy in effect, read per overlay frame (PrivacyMode fits). */
+export interface PrivacySource {
+  /** Privacy is asked for on this page or applied by the bridge. */
+  readonly effective: boolean;
+  /** The room's privacy from the bridge, or null when not connected. */
+  readonly bridge: boolean | null;
+}
+
+const NO_PRIVACY: PrivacySource = { effective: false, bridge: null };
+
 /**
  * The requestAnimationFrame loop. A worker pose is applied to the avatar the moment it arrives
  * (placed: centred, feet on the floor); every display frame then samples the interpolator
@@ -61,6 +71,7 @@ export class RenderLoop {
   private readonly overlay: SkeletonOverlay;
   private readonly legend: OverlayLegend;
   private readonly stats: FrameStats;
+  private readonly privacy: PrivacySource;
   private overlayVisible = false;
   private mirror = false;
   private overlayScale = 1;
@@ -73,12 +84,13 @@ export class RenderLoop {
   private warmedUp: Avatar | null = null;
   private readonly tick = (): void => this.frame();
 
-  constructor(scene: AvatarScene, avatars: AvatarSource, overlay: SkeletonOverlay, legend: OverlayLegend, stats: FrameStats) {
+  constructor(scene: AvatarScene, avatars: AvatarSource, overlay: SkeletonOverlay, legend: OverlayLegend, stats: FrameStats, privacy: PrivacySource = NO_PRIVACY) {
     this.scene = scene;
     this.avatars = avatars;
     this.overlay = overlay;
     this.legend = legend;
     this.stats = stats;
+    this.privacy = privacy;
   }
 
   /** True once a pose was applied to an avatar. */
@@ -166,8 +178,10 @@ export class RenderLoop {
     const posed = this.show(now);
     if (posed && this.overlayVisible) {
       const d = this.details;
-      this.overlay.update(this.placement.positions, this.placement.worldRotations, this.placement.offset, d.boneSource, d.sensorPositions, d.jointReliable);
+      const privacy = this.privacy.effective;
+      this.overlay.update(this.placement.positions, this.placement.worldRotations, this.placement.offset, d.boneSource, d.sensorPositions, d.jointReliable, privacy);
       this.legend.showSegment(d.segment);
+      this.legend.showPrivacy(legendPrivacy(privacy, this.privacy.bridge));
     }
     avatar?.update(dt);
     if (!posed && !this.posed) {
@@ -182,4 +196,10 @@ export class RenderLoop {
     this.stats.noteFrame(now, performance.now() - now, posed, this.details.receivedAt, wireAge);
     if (posed) markMilestone('first-posed-frame');
   }
+}
+
+/** The legend's privacy entry: the bridge removes the joints, or (privacy asked for here only) this page ignores them. */
+function legendPrivacy(effective: boolean, bridge: boolean | null): LegendPrivacy {
+  if (!effective) return 'off';
+  return bridge === false ? 'ignored' : 'not-sent';
 }

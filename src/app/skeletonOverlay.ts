@@ -1,4 +1,4 @@
-import { BufferAttribute, BufferGeometry, CanvasTexture, Color, DynamicDrawUsage, Group, type InterleavedBufferAttribute, Points, PointsMaterial, Quaternion, SRGBColorSpace, Vector3 } from 'three';
+import { BufferAttribute, BufferGeometry, CanvasTexture, Color, DoubleSide, DynamicDrawUsage, Group, type InterleavedBufferAttribute, Points, PointsMaterial, Quaternion, SRGBColorSpace, Vector3 } from 'three';
 import { LineMaterial } from 'three/addons/lines/LineMaterial.js';
 import { LineSegments2 } from 'three/addons/lines/LineSegments2.js';
 import { LineSegmentsGeometry } from 'three/addons/lines/LineSegmentsGeometry.js';
@@ -11,7 +11,8 @@ import { boneOverlaySource, jointOverlaySource, OVERLAY_COLORS, type OverlaySour
  * The skeleton overlay (key O), drawn over the avatar without depth test:
  *
  * - the avatar's canonical skeleton as lines, each bone coloured by where its rotation came
- *   from (PoseMessage.boneSource): sensor, replaced by a segment, or never sensed;
+ *   from (PoseMessage.boneSource): sensor, replaced by a segment, never sensed, or not sent
+ *   (privacy mode);
  * - the 15 sensor joints as they were received (PoseMessage.sensorPositions, mm, sensor space)
  *   as dots joined by thin lines, green when reliable and orange when unreliable and replaced;
  *   joints that were not received (privacy mode) are not drawn.
@@ -78,6 +79,7 @@ export class SkeletonOverlay {
       sensor: linearColor(OVERLAY_COLORS.sensor),
       replaced: linearColor(OVERLAY_COLORS.replaced),
       never: linearColor(OVERLAY_COLORS.never),
+      withheld: linearColor(OVERLAY_COLORS.withheld),
     };
     const bones = this.lines(this.bonePositions, this.boneColors, BONE_WIDTH_PX, 0.9);
     const sensorLines = this.lines(this.sensorLinePositions, this.sensorLineColors, SENSOR_LINE_WIDTH_PX, 0.8);
@@ -116,8 +118,9 @@ export class SkeletonOverlay {
    * @param boneSource [B] PoseMessage.boneSource.
    * @param sensorPositions [15×3] PoseMessage.sensorPositions, mm, sensor space, NaN when missing.
    * @param jointReliable [15] PoseMessage.jointReliable.
+   * @param privacy privacy is in effect (PrivacyMode.effective): bones of the joints it removes are drawn as not sent.
    */
-  update(positions: ArrayLike<number>, worldRotations: ArrayLike<number>, offset: ArrayLike<number>, boneSource: ArrayLike<number>, sensorPositions: ArrayLike<number>, jointReliable: ArrayLike<number>): void {
+  update(positions: ArrayLike<number>, worldRotations: ArrayLike<number>, offset: ArrayLike<number>, boneSource: ArrayLike<number>, sensorPositions: ArrayLike<number>, jointReliable: ArrayLike<number>, privacy: boolean): void {
     for (let s = 0; s < BONE_SEGMENTS.length; s++) {
       const segment = BONE_SEGMENTS[s];
       const p = s * 6;
@@ -132,7 +135,7 @@ export class SkeletonOverlay {
         this.bonePositions[p + 4] = positions[b * 3 + 1] + endSite.y - offset[1];
         this.bonePositions[p + 5] = positions[b * 3 + 2] + endSite.z - offset[2];
       }
-      const color = this.linear[boneOverlaySource(boneSource[segment.owner])];
+      const color = this.linear[boneOverlaySource(boneSource[segment.owner], segment.owner, privacy)];
       this.boneColors.set(color, p);
       this.boneColors.set(color, p + 3);
     }
@@ -206,7 +209,11 @@ export class SkeletonOverlay {
       buffer.setUsage(DynamicDrawUsage);
       this.attributes.push(buffer);
     }
-    const material = new LineMaterial({ vertexColors: true, linewidth: widthPx, depthTest: false, depthWrite: false, transparent: true, opacity, toneMapped: false });
+    // Both sides: the mirror is a negative x scale on `object`, for which three draws a mesh's
+    // back faces as its front (LineSegments2 is a Mesh), but LineMaterial lays its quads out in
+    // screen space with the same winding either way, so with front faces only every line of the
+    // mirrored overlay would be culled.
+    const material = new LineMaterial({ vertexColors: true, linewidth: widthPx, side: DoubleSide, depthTest: false, depthWrite: false, transparent: true, opacity, toneMapped: false });
     this.lineMaterials.push(material);
     this.disposables.push(geometry, material);
     const lines = new LineSegments2(geometry, material);

@@ -60,7 +60,7 @@ export function startView(context: ViewContext): RenderLoop | null {
   scene.scene.add(overlay.object);
   const legend = new OverlayLegend();
   // The loop reads the avatar slot only when a frame is drawn, after both exist.
-  const renderLoop: RenderLoop = new RenderLoop(scene, { get current() { return avatars.current; } }, overlay, legend, stats);
+  const renderLoop: RenderLoop = new RenderLoop(scene, { get current() { return avatars.current; } }, overlay, legend, stats, privacy);
   const avatars = new AvatarSlot(scene, (message) => messages.show(message), (avatar) => {
     markMilestone('avatar-ready');
     renderLoop.avatarChanged(avatar);

@@ -60,7 +60,7 @@ describe('RenderLoop', () => {
     const avatar = { hipsHeight: 1, applyPose: (root: ArrayLike<number>) => applied.push(Array.from(root)), update: () => undefined } as unknown as Avatar;
     const slot: { current: Avatar | null } = { current: null };
     const overlay = { update: () => undefined, setVisible: () => undefined, setTransform: () => undefined } as unknown as SkeletonOverlay;
-    const legend = { showSegment: () => undefined } as unknown as OverlayLegend;
+    const legend = { showSegment: () => undefined, showPrivacy: () => undefined } as unknown as OverlayLegend;
     const stats = new FrameStats();
     const loop = new RenderLoop(scene, slot, overlay, legend, stats);
     return { loop, drawn, applied, slot, avatar, stats };
