@@ -26,7 +26,10 @@ const MESSAGE_KEY = 'privacy';
  * the room's publisher, or a page on the sensor's own computer for the bridge's own source):
  * a change is sent as config, a request made before connecting is sent after the hello, and
  * the room's privacy announced by the bridge moves the switch (another page may have set it).
- * Privacy is never turned off on the page's own initiative.
+ * Privacy is never turned off on the page's own initiative. Room privacy outlives the page that
+ * switched it on (also one opened with ?privacy=1), so the indicator tells a page that only
+ * follows the room's privacy from one that asked for it, and a request sent on connecting says
+ * that it switched the whole room.
  *
  * Where the bridge refuses (NOT_ALLOWED), the switch works on this page only: the hidden
  * joints, though received, are dropped before the worker (prepareUser), and a message says
@@ -42,6 +45,10 @@ export class PrivacyMode {
   /** Set while the store follows the bridge, so that the change is not sent back. */
   private following = false;
   private workerPrivacy: boolean | null = null;
+  /** The switch is on only because the room's privacy is (follow()), not because this page asked. */
+  private followed = false;
+  /** The request sent after a hello: made before connecting (?privacy=1, or P while connecting). */
+  private sentOnHello = false;
   private readonly store: AppStore;
   private readonly targets: PrivacyTargets;
 
@@ -49,7 +56,10 @@ export class PrivacyMode {
     this.store = store;
     this.targets = targets;
     store.subscribe((state, previous) => {
-      if (state.privacy !== previous.privacy && !this.following) this.requested(state.privacy);
+      if (state.privacy !== previous.privacy && !this.following) {
+        this.followed = false;
+        this.requested(state.privacy);
+      }
     });
     this.refresh();
   }
@@ -85,9 +95,10 @@ export class PrivacyMode {
     this.bridgePrivacy = privacy;
     this.refused = mayConfigure === false;
     this.sent = null;
+    this.sentOnHello = false;
     if (this.store.state.privacy && !privacy) {
       if (this.refused) this.warnStillStreamed();
-      else this.send(true);
+      else this.sentOnHello = this.send(true);
     } else if (!this.store.state.privacy && privacy) this.follow(true);
     this.refresh();
   }
@@ -95,14 +106,27 @@ export class PrivacyMode {
   /** The bridge announced the room's privacy (the answer to our config, or someone else's). */
   bridgeConfig(privacy: boolean): void {
     const asked = this.sent;
+    const askedOnHello = this.sentOnHello;
     this.sent = null;
+    this.sentOnHello = false;
     this.bridgePrivacy = privacy;
-    if (asked === false && privacy) {
+    if (asked === true && privacy && askedOnHello) {
+      // Opened with ?privacy=1: the option reads like this page's own setting, but it switched the room.
+      this.targets.report({
+        kind: 'info',
+        key: MESSAGE_KEY,
+        title: 'Privacy is on for the whole room',
+        detail: 'It stays on after this page closes: pages opened later, also without ?privacy=1, get only head and arms until Privacy is pressed again on the sensor’s computer or the bridge restarts.',
+        timeoutMs: 12_000,
+      });
+    } else if (asked === false && privacy) {
       this.targets.report({ kind: 'info', key: MESSAGE_KEY, title: 'Privacy stays on', detail: 'The bridge was started with --privacy, so the body joints are never sent; restart it without --privacy to stream the full body.', timeoutMs: 10_000 });
     } else if (asked === null && privacy !== this.store.state.privacy) {
       this.targets.report({ kind: 'info', key: MESSAGE_KEY, title: `Privacy was switched ${privacy ? 'on' : 'off'} for this room`, detail: 'Another page, or the publisher, changed it.', timeoutMs: 6000 });
     }
     if (!this.refused) this.follow(privacy);
+    // Refused to go off: the bridge's --privacy holds it, which the page now knows (and said).
+    if (asked === false && privacy) this.followed = false;
     this.refresh();
   }
 
@@ -139,6 +163,7 @@ export class PrivacyMode {
   }
 
   private follow(privacy: boolean): void {
+    if (privacy !== this.store.state.privacy) this.followed = privacy;
     this.following = true;
     try {
       this.store.update({ privacy });
@@ -163,6 +188,6 @@ export class PrivacyMode {
       this.workerPrivacy = effective;
       this.targets.configureWorker({ privacy: effective });
     }
-    this.targets.showStatus(describePrivacy(this.bridgePrivacy, this.store.state.privacy));
+    this.targets.showStatus(describePrivacy(this.bridgePrivacy, this.store.state.privacy, { followed: this.followed, mayConfigure: !this.refused }));
   }
 }

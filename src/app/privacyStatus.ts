@@ -18,16 +18,40 @@ export interface PrivacyStatus {
   readonly detail: string;
 }
 
+/** What the page knows of how the room's privacy came to be on. */
+export interface PrivacyOrigin {
+  /**
+   * The page's switch is on only because the room's privacy was on: this page did not ask
+   * (the bridge does not say who did: a page on the sensor's computer, the publisher, --privacy).
+   */
+  readonly followed: boolean;
+  /** This connection may switch the room's privacy (hello.mayConfigure). */
+  readonly mayConfigure: boolean;
+}
+
+/** Room privacy lasts beyond the page that switched it on (docs/video-calls.md, Privacy mode). */
+const HOW_IT_ENDS = 'until Privacy is pressed again on the sensor’s computer or the bridge restarts (privacy from the bridge’s --privacy cannot be switched off)';
+
 /**
  * @param bridgePrivacy the room's privacy from the bridge's hello/config, or null when not connected.
  * @param requested privacy mode asked for on this page.
+ * @param origin how it came to be on; absent: asked for on this page.
  */
-export function describePrivacy(bridgePrivacy: boolean | null, requested: boolean): PrivacyStatus {
+export function describePrivacy(bridgePrivacy: boolean | null, requested: boolean, origin: PrivacyOrigin = { followed: false, mayConfigure: true }): PrivacyStatus {
+  if (bridgePrivacy === true && origin.followed) {
+    return {
+      level: 'private',
+      title: origin.mayConfigure ? 'Privacy: on for this room (switched on by a page or the bridge; press P to switch it off)' : 'Privacy: on for this room (switched on at the sensor’s computer)',
+      detail:
+        'Only head and arms leave the sensor’s computer; the body you see is filled in from stored motion. This page did not switch it on: a page on the sensor’s computer did (one opened with ?privacy=1 does), ' +
+        `or the room’s publisher, or the bridge runs with --privacy. It stays on for every page watching the room ${HOW_IT_ENDS}.`,
+    };
+  }
   if (bridgePrivacy === true) {
     return {
       level: 'private',
       title: 'Privacy: only head and arms leave the sensor’s computer',
-      detail: 'The bridge removes torso, hips and legs before sending; the body you see is filled in from stored motion.',
+      detail: `The bridge removes torso, hips and legs before sending; the body you see is filled in from stored motion. Privacy is on for the whole room: it stays on for every page, also pages opened later and after this one closes, ${HOW_IT_ENDS}.`,
     };
   }
   if (bridgePrivacy === null) {

@@ -92,7 +92,7 @@ describe('PrivacyMode', () => {
   });
 
   it('must say that privacy stays on when the bridge forces it', () => {
-    const { store, mode, link, sent, reports, level } = setup(false);
+    const { store, mode, link, sent, reports, level, statuses } = setup(false);
     link.connected = true;
     mode.bridgeHello(true);
     store.toggle('privacy');
@@ -101,6 +101,8 @@ describe('PrivacyMode', () => {
     expect(store.state.privacy).toBe(true);
     expect(level()).toBe('private');
     expect(reports[0]).toMatchObject({ title: 'Privacy stays on', detail: expect.stringMatching(/--privacy/) });
+    // The page now knows who holds it: no longer "switched on by a page or the bridge".
+    expect(statuses.at(-1)!.title).toBe('Privacy: only head and arms leave the sensor’s computer');
   });
 
   it('must work on this page only after a refusal, and say that the full body is still streamed', () => {
@@ -164,5 +166,42 @@ describe('PrivacyMode', () => {
     expect(level()).toBe('unknown');
     mode.workerReady();
     expect(worker).toEqual([{ privacy: true }, { privacy: true }]);
+  });
+
+  it('must tell a page that only follows the room’s privacy that another switched it, and how it ends', () => {
+    const { store, mode, link, statuses } = setup(false);
+    link.connected = true;
+    mode.bridgeHello(true, true);
+    expect(store.state.privacy).toBe(true);
+    expect(statuses.at(-1)).toMatchObject({
+      level: 'private',
+      title: 'Privacy: on for this room (switched on by a page or the bridge; press P to switch it off)',
+      detail: expect.stringMatching(/This page did not switch it on: a page on the sensor’s computer did \(one opened with \?privacy=1 does\).*until Privacy is pressed again on the sensor’s computer or the bridge restarts/),
+    });
+    // A page that may not switch it is not told to press P.
+    const remote = setup(false);
+    remote.link.connected = true;
+    remote.mode.bridgeHello(true, false);
+    expect(remote.statuses.at(-1)!.title).toBe('Privacy: on for this room (switched on at the sensor’s computer)');
+  });
+
+  it('must say that ?privacy=1 switched the whole room, for pages opened later too', () => {
+    const { mode, link, reports, statuses } = setup(true);
+    link.connected = true;
+    mode.bridgeHello(false, true);
+    mode.bridgeConfig(true);
+    expect(reports).toEqual([expect.objectContaining({ kind: 'info', title: 'Privacy is on for the whole room', detail: expect.stringMatching(/stays on after this page closes: pages opened later, also without \?privacy=1/) })]);
+    expect(statuses.at(-1)).toMatchObject({ title: 'Privacy: only head and arms leave the sensor’s computer', detail: expect.stringMatching(/also pages opened later and after this one closes/) });
+  });
+
+  it('must count the switch as this page’s own once the person presses P', () => {
+    const { store, mode, link, statuses } = setup(false);
+    link.connected = true;
+    mode.bridgeHello(true, true);
+    store.toggle('privacy');
+    mode.bridgeConfig(false);
+    store.toggle('privacy');
+    mode.bridgeConfig(true);
+    expect(statuses.at(-1)!.title).toBe('Privacy: only head and arms leave the sensor’s computer');
   });
 });
