@@ -1,5 +1,6 @@
 import { CANONICAL_BONES, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
 import { AvatarError } from './avatarError';
+import { bodyPartsInWords } from './avatarMessages';
 
 /**
  * Bone naming schemes of the humanoid glTF files we accept, as canonical bone → node name.
@@ -118,8 +119,8 @@ export function detectBoneMap(nodeNames: Iterable<string>): AvatarBoneBinding {
     const missing = best === null ? REQUIRED_HUMANOID_BONES : best.missing;
     const scheme = best === null || nothingMatched ? 'hoten' : best.binding.map;
     const what = nothingMatched
-      ? `no node is named like a hoten/VRM, Mixamo or Ready Player Me bone, so all core bones are missing (${missing.join(', ')})`
-      : `it looks like ${DISPLAY_NAME[scheme]} but misses ${missing.map((bone) => describeBone(bone, scheme)).join(', ')}`;
+      ? 'no node is named like a hoten/VRM, Mixamo or Ready Player Me bone, so no body part it needs was found (hips, spine, head, arms and legs)'
+      : `it looks like ${DISPLAY_NAME[scheme]} but has no bone for ${bodyPartsInWords(missing, scheme === 'hoten' ? (bone) => `node "${bone}"` : (bone) => `"${MIXAMO_BONE_MAP[bone]}"`)}`;
     throw new AvatarError(
       'NOT_HUMANOID',
       `The model has no humanoid skeleton that can be driven: ${what}. ` +
@@ -127,9 +128,4 @@ export function detectBoneMap(nodeNames: Iterable<string>): AvatarBoneBinding {
     );
   }
   return best.binding;
-}
-
-/** "leftUpperArm (LeftArm)" for messages about Mixamo-style files. */
-function describeBone(bone: CanonicalBoneName, map: AvatarBoneMapName): string {
-  return map === 'hoten' ? bone : `${bone} (${MIXAMO_BONE_MAP[bone]})`;
 }

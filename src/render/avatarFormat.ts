@@ -1,4 +1,5 @@
 import { AvatarError } from './avatarError';
+import { avatarLabel } from './avatarMessages';
 
 /**
  * Which avatar files we accept and how we tell them apart. Pure: no DOM, no three.js.
@@ -47,7 +48,8 @@ export function detectAvatarContainer(bytes: ArrayBuffer, fileName = ''): Avatar
   const isGlb = bytes.byteLength >= 12 && view.getUint32(0, true) === GLB_MAGIC;
   const head = new TextDecoder().decode(new Uint8Array(bytes, 0, Math.min(bytes.byteLength, 64)));
   const looksLikeJson = head.trimStart().startsWith('{');
-  const label = fileName === '' ? 'The avatar file' : `"${fileName}"`;
+  // The name without its folders: a URL's path (/avatars/me.txt) is not what the person calls the file.
+  const label = fileName === '' ? 'The avatar file' : avatarLabel(fileName);
 
   if (extension === 'vrm' || extension === 'glb') {
     if (!isGlb) throw new AvatarError('LOAD_FAILED', `${label} is not binary glTF (no "glTF" header): the file is damaged or renamed. Export it again as .glb or .vrm.`);

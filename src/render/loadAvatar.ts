@@ -5,6 +5,7 @@ import { CANONICAL_BONES, type CanonicalBoneName } from '../skeleton/canonicalSk
 import { AvatarError } from './avatarError';
 import { type AvatarBoneMapName, detectBoneMap, REQUIRED_HUMANOID_BONES } from './avatarBoneMaps';
 import { checkAvatarSize, detectAvatarContainer } from './avatarFormat';
+import { avatarLabel, bodyPartsInWords, describeDownloadFailure, describeGltfReadFailure } from './avatarMessages';
 import { PoseRetarget, type RetargetBones } from './retarget';
 import { validateGltf } from './validateGltf';
 
@@ -69,11 +70,7 @@ export async function loadAvatar(source: AvatarSource, options: LoadAvatarOption
   try {
     gltf = await loader.parseAsync(container === 'glb' ? bytes : new TextDecoder().decode(bytes), resourcePath);
   } catch (error) {
-    throw new AvatarError(
-      'LOAD_FAILED',
-      `Could not read ${describe(fileName)} as glTF: ${errorMessage(error)}. Export it again as glTF 2.0 (.glb keeps textures inside the file).`,
-      { cause: error },
-    );
+    throw new AvatarError('LOAD_FAILED', describeGltfReadFailure(describe(fileName), error), { cause: error });
   }
   const vrm = gltf.userData.vrm as VRM | undefined;
   if (failedUrls.length > 0) {
@@ -131,7 +128,7 @@ async function readSource(source: AvatarSource, options: LoadAvatarOptions): Pro
   try {
     response = await (options.response ?? fetch(url, { signal: options.signal }));
   } catch (error) {
-    throw new AvatarError('LOAD_FAILED', `Could not download the avatar from ${url.href}: ${errorMessage(error)}. Check the address and your connection.`, { cause: error });
+    throw new AvatarError('LOAD_FAILED', describeDownloadFailure(url, typeof location === 'undefined' ? null : location.href, error), { cause: error });
   }
   if (!response.ok) {
     throw new AvatarError('LOAD_FAILED', `Could not download the avatar from ${url.href}: HTTP ${response.status} ${response.statusText}. Check the address.`);
@@ -227,7 +224,7 @@ function bindGltf(gltf: GLTF): Avatar {
 function requireCoreBones(bones: Partial<Record<CanonicalBoneName, Object3D>>, what: string): void {
   const missing = REQUIRED_HUMANOID_BONES.filter((name) => bones[name] === undefined);
   if (missing.length > 0) {
-    throw new AvatarError('NOT_HUMANOID', `The ${what} humanoid lacks ${missing.join(', ')}. Fix the humanoid bone assignment (e.g. in UniVRM or the VRM Add-on for Blender) and export again.`);
+    throw new AvatarError('NOT_HUMANOID', `The ${what} humanoid has no bone for ${bodyPartsInWords(missing, (bone) => `${bone} bone`)}. Fix the humanoid bone assignment (e.g. in UniVRM or the VRM Add-on for Blender) and export again.`);
   }
 }
 
@@ -248,7 +245,7 @@ function isInside(node: Object3D, root: Object3D): boolean {
 }
 
 function describe(fileName: string): string {
-  return fileName === '' ? 'the avatar file' : `"${fileName.slice(fileName.lastIndexOf('/') + 1)}"`;
+  return avatarLabel(fileName);
 }
 
 function errorMessage(error: unknown): string {

@@ -18,4 +18,17 @@ describe('connectionNotice', () => {
     expect(connectionNotice({ kind: 'no-frames', url: URL, hello: HELLO, lastFrameAt: null })).toBe('clear');
     expect(connectionNotice({ kind: 'connecting', url: URL, attempt: 3 })).toBeNull();
   });
+
+  it('must name a port the browser refuses at once, instead of asking whether the bridge runs', () => {
+    const url = 'ws://127.0.0.1:1/ws';
+    const reason = `Could not reach the bridge at ${url}. Is it running (npm start)?`;
+    const notice = connectionNotice({ kind: 'disconnected', url, retryAt: 500, attempt: 0, reason });
+    expect(notice).toEqual({
+      kind: 'error',
+      key: 'connection',
+      title: 'The browser will not connect to the bridge',
+      detail: "The browser refuses to connect to port 1, whatever runs there: it is on the browsers' list of unsafe ports (Chrome says ERR_UNSAFE_PORT). Start the bridge on another port (npm start -- --port 8080) and use that port in server=.",
+    });
+    expect(connectionNotice({ kind: 'disconnected', url, retryAt: 3500, attempt: 2, reason })).toBeNull();
+  });
 });

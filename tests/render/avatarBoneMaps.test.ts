@@ -59,9 +59,10 @@ describe('detectBoneMap', () => {
     const names = mixamoNames('mixamorig:').filter((name) => name !== 'mixamorig:LeftForeArm' && name !== 'mixamorig:RightUpLeg');
     const error = detectError(names);
     expect(error.code).toBe('NOT_HUMANOID');
-    expect(error.message).toContain('leftLowerArm (LeftForeArm)');
-    expect(error.message).toContain('rightUpperLeg (RightUpLeg)');
-    expect(error.message).not.toContain('leftUpperArm');
+    expect(error.message).toContain('has no bone for the left forearm ("LeftForeArm") and the right thigh ("RightUpLeg")');
+    expect(error.message).not.toContain('upper arm');
+    // Body parts in words, not the canonical camelCase names.
+    expect(error.message).not.toMatch(/leftLowerArm|rightUpperLeg/);
   });
 
   it('must take the first node when a name repeats', () => {

@@ -57,3 +57,15 @@ describe('checkAvatarSize', () => {
     expect(codeOf(() => checkAvatarSize(MAX_AVATAR_BYTES + 1, 'x'))).toBe('TOO_LARGE');
   });
 });
+
+describe('detectAvatarContainer messages', () => {
+  it('must name a file from a URL path without its folders', () => {
+    let message = '';
+    try {
+      detectAvatarContainer(text('hello'), '/docs/notes.txt');
+    } catch (error) {
+      message = (error as Error).message;
+    }
+    expect(message).toBe('"notes.txt" is a .txt file, which is not supported. Use a .vrm, .glb or .gltf (glTF 2.0) file.');
+  });
+});

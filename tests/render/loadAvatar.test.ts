@@ -257,7 +257,7 @@ describe('loadAvatar', () => {
     buffers[0].uri = 'avatar-missing.bin';
     missingGltf = JSON.stringify(json);
     const error = await expectCode('LOAD_FAILED', `${base}/model.gltf`);
-    expect(error.message).toMatch(/model\.gltf/);
+    expect(error.message).toBe('Could not load the file "avatar-missing.bin" that "model.gltf" keeps its mesh data in. Put it next to "model.gltf" (same folder, same name), or export the model as .glb, which holds everything in one file.');
   });
 
   it('must refuse files over the size limit with TOO_LARGE before parsing them', async () => {
