@@ -22,7 +22,10 @@ export interface ViewTargets {
  */
 export function bindViewSettings(store: AppStore, targets: ViewTargets): void {
   const apply = (state: AppState, previous: AppState | null): void => {
-    if (previous === null || state.ui !== previous.ui) targets.controls.hidden = !state.ui;
+    if (previous === null || state.ui !== previous.ui) {
+      targets.controls.hidden = !state.ui;
+      targets.scene.setControlsShown(state.ui);
+    }
     if (previous === null || state.overlay !== previous.overlay) {
       targets.loop.setOverlayVisible(state.overlay);
       targets.legend.setVisible(state.overlay);

@@ -42,6 +42,8 @@ export interface AvatarScene {
   setAvatar(avatar: SceneAvatar | null): void;
   setBackground(background: BackgroundSpec): void;
   setFraming(framing: Framing): void;
+  /** Whether the control bar is shown: full framing leaves room under the feet for it. */
+  setControlsShown(shown: boolean): void;
   setMirror(mirror: boolean): void;
   /** Resizes the drawing buffer (CSS pixels) and refits the camera. */
   setSize(width: number, height: number): void;
@@ -109,6 +111,7 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
 
   let backdrop: Backdrop | null = null;
   let framing: Framing = options.framing ?? 'full';
+  let controlsShown = true;
   let avatarHeight = DEFAULT_AVATAR_HEIGHT;
   let current: SceneAvatar | null = null;
   let width = options.width ?? 640;
@@ -116,7 +119,7 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
 
   const fitCamera = (): void => {
     camera.aspect = width / height;
-    const placement = frameCamera(framing, avatarHeight, camera.aspect, FIELD_OF_VIEW);
+    const placement = frameCamera(framing, avatarHeight, camera.aspect, FIELD_OF_VIEW, controlsShown);
     camera.position.set(...placement.position);
     camera.lookAt(...placement.target);
     camera.updateProjectionMatrix();
@@ -146,6 +149,10 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
     },
     setFraming(next) {
       framing = next;
+      fitCamera();
+    },
+    setControlsShown(shown) {
+      controlsShown = shown;
       fitCamera();
     },
     setMirror(mirror) {

@@ -66,6 +66,24 @@ describe('live view (browser)', () => {
     expect(pose.rootPosition[1]).toBeLessThan(1.3);
   }, E2E_TEST_TIMEOUT_MS);
 
+  it('must keep the hands in the frame and the feet above the control bar over the loop, in full framing', async () => {
+    const { height, barTop } = await app.page.evaluate(() => ({
+      height: document.getElementById('view')!.clientHeight,
+      barTop: document.getElementById('controls')!.getBoundingClientRect().top,
+    }));
+    let highestWrist = Infinity;
+    let lowestFoot = -Infinity;
+    for (let sample = 0; sample < 40; sample++) {
+      const joints = await app.joints();
+      for (const wrist of [joints.leftHand, joints.rightHand]) if (wrist) highestWrist = Math.min(highestWrist, wrist[1]);
+      for (const foot of [joints.leftFoot, joints.rightFoot]) if (foot) lowestFoot = Math.max(lowestFoot, foot[1]);
+      await app.page.waitForTimeout(125);
+    }
+    // A hand (about 7 % of the height in view) above the wrist stays inside the canvas.
+    expect(highestWrist).toBeGreaterThan(0.07 * height);
+    expect(lowestFoot).toBeLessThan(barTop);
+  }, E2E_TEST_TIMEOUT_MS);
+
   it('must show the overlay and the stats with O and S, and the segment id', async () => {
     await app.page.keyboard.press('o');
     await app.page.keyboard.press('s');
