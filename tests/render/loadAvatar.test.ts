@@ -142,6 +142,38 @@ describe('loadAvatar', () => {
     avatar.dispose();
   });
 
+  it('must move a VRoid-style model (VRM 0.x facing −z, A-pose rest, rolled bones) and a Mixamo rig like the mannequin through a motion', async () => {
+    const vroid = buildCodeAvatar({ restPose: aPose(), twistedFrames: true, scale: 0.9, names: (bone) => `J_Bip_${bone}` });
+    const mixamoRig = buildCodeAvatar({ restPose: aPose(), twistedFrames: true, scale: 1.05, names: (bone) => `mixamorig:${MIXAMO_BONE_MAP[bone]}` });
+    const models = [
+      { avatar: await loadAvatar(await humanoidGlb(vroid, { vrm: 'vrm0', nodeName: (bone) => `J_Bip_${bone}` }), { fileName: 'vroid.vrm' }), node: (bone: CanonicalBoneName) => `J_Bip_${bone}`, scale: 0.9 },
+      { avatar: await loadAvatar(await humanoidGlb(mixamoRig), { fileName: 'mixamo.glb' }), node: (bone: CanonicalBoneName) => `mixamorig${MIXAMO_BONE_MAP[bone]}`, scale: 1.05 },
+    ];
+    expect(models.map((model) => model.avatar.kind)).toEqual(['vrm0', 'mixamo']);
+    // A motion: every chain bending through a range, as a sequence of canonical poses.
+    for (let step = 0; step <= 10; step++) {
+      const a = step / 10;
+      const pose = identityPose();
+      setBoneRotation(pose, 'leftUpperArm', [0, 0, 1], -70 + 140 * a);
+      setBoneRotation(pose, 'leftLowerArm', [0, 1, 0], -100 * a);
+      setBoneRotation(pose, 'rightUpperArm', [1, 0, 0], 60 * a - 30);
+      setBoneRotation(pose, 'rightLowerArm', [0, 1, 0], 80 * a);
+      setBoneRotation(pose, 'spine', [0, 1, 0], 20 * a);
+      setBoneRotation(pose, 'leftUpperLeg', [1, 0, 0], -50 * a);
+      setBoneRotation(pose, 'leftLowerLeg', [1, 0, 0], 70 * a);
+      setBoneRotation(pose, 'hips', [0, 1, 0], 40 * a - 20);
+      for (const { avatar, node, scale } of models) {
+        avatar.applyPose(ROOT, pose);
+        for (const bone of ['leftHand', 'rightHand', 'leftLowerArm', 'rightLowerArm', 'leftFoot', 'head'] as const) {
+          // Each model moves at its own size.
+          const want = canonicalJoint(pose, bone).multiplyScalar(scale);
+          expect(jointInAvatar(avatar, node(bone)).distanceTo(want), `${avatar.kind} ${bone} at step ${step}`).toBeLessThan(0.001 * scale);
+        }
+      }
+    }
+    for (const { avatar } of models) avatar.dispose();
+  });
+
   it('must reject a glTF without a humanoid skeleton with NOT_HUMANOID', async () => {
     const error = await expectCode('NOT_HUMANOID', await nonHumanoidGlb(), { fileName: 'cube.glb' });
     expect(error.message).toMatch(/hips/);
