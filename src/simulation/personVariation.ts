@@ -2,11 +2,12 @@ import { BONE_COUNT, CANONICAL_BONES, REST_END_SITES, REST_OFFSETS, type Canonic
 import type { Rng } from './rng';
 
 /**
- * A simulated person's size relative to the canonical skeleton, so that the people in
+ * How a simulated person's size differs from the canonical skeleton, so that the people in
  * simulated recordings do not all have the database's proportions. `scale` multiplies every
  * bone; `arms`, `legs` and `trunk` multiply their groups on top of it (left and right alike).
+ * (src/synthesis/bodyProportions.ts is something else: the synthesis's estimate of the person.)
  */
-export interface BodyProportions {
+export interface PersonVariation {
   /** Overall size factor (0.92–1.08 when drawn). */
   readonly scale: number;
   /** Clavicle, upper arm and forearm lengths (0.96–1.04). */
@@ -16,9 +17,6 @@ export interface BodyProportions {
   /** Spine, neck, head, shoulder and pelvis offsets (0.96–1.04). */
   readonly trunk: number;
 }
-
-/** The canonical skeleton itself (all factors 1). */
-export const CANONICAL_PROPORTIONS: BodyProportions = Object.freeze({ scale: 1, arms: 1, legs: 1, trunk: 1 });
 
 type BoneGroup = 'arms' | 'legs' | 'trunk';
 
@@ -31,8 +29,8 @@ function boneGroup(bone: CanonicalBoneName): BoneGroup {
 
 const BONE_GROUP: readonly BoneGroup[] = CANONICAL_BONES.map(boneGroup);
 
-/** Draws a person's proportions from the seeded stream (always four draws, in this order). */
-export function chooseBodyProportions(rng: Rng): BodyProportions {
+/** Draws a person's variation from the seeded stream (always four draws, in this order). */
+export function choosePersonVariation(rng: Rng): PersonVariation {
   return {
     scale: rng.uniform(0.92, 1.08),
     arms: rng.uniform(0.96, 1.04),
@@ -41,14 +39,19 @@ export function chooseBodyProportions(rng: Rng): BodyProportions {
   };
 }
 
-/** The person's bone offsets [B×3], metres (REST_OFFSETS scaled per group). Allocates. */
-export function scaledBoneOffsets(proportions: BodyProportions): Float32Array {
-  const offsets = new Float32Array(BONE_COUNT * 3);
+/** `table` [B×3] (per-bone vectors, metres) scaled per group for the person. Allocates. */
+function scaledPerGroup(table: Float32Array, variation: PersonVariation): Float32Array {
+  const out = new Float32Array(BONE_COUNT * 3);
   for (let bone = 0; bone < BONE_COUNT; bone++) {
-    const factor = proportions.scale * proportions[BONE_GROUP[bone]];
-    for (let axis = 0; axis < 3; axis++) offsets[bone * 3 + axis] = REST_OFFSETS[bone * 3 + axis] * factor;
+    const factor = variation.scale * variation[BONE_GROUP[bone]];
+    for (let axis = 0; axis < 3; axis++) out[bone * 3 + axis] = table[bone * 3 + axis] * factor;
   }
-  return offsets;
+  return out;
+}
+
+/** The person's bone offsets [B×3], metres (REST_OFFSETS scaled per group). Allocates. */
+export function scaledBoneOffsets(variation: PersonVariation): Float32Array {
+  return scaledPerGroup(REST_OFFSETS, variation);
 }
 
 /**
@@ -56,19 +59,14 @@ export function scaledBoneOffsets(proportions: BodyProportions): Float32Array {
  * the bone's own group: a hand's finger tips with the arms, the top of the head with the trunk).
  * Sensor profiles place joints along them (a palm point part way to the finger tips). Allocates.
  */
-export function scaledEndSites(proportions: BodyProportions): Float32Array {
-  const endSites = new Float32Array(BONE_COUNT * 3);
-  for (let bone = 0; bone < BONE_COUNT; bone++) {
-    const factor = proportions.scale * proportions[BONE_GROUP[bone]];
-    for (let axis = 0; axis < 3; axis++) endSites[bone * 3 + axis] = REST_END_SITES[bone * 3 + axis] * factor;
-  }
-  return endSites;
+export function scaledEndSites(variation: PersonVariation): Float32Array {
+  return scaledPerGroup(REST_END_SITES, variation);
 }
 
 /**
  * Factor for the root trajectory: the clip's hips height was fitted to canonical legs, so a
  * person with longer legs stands (and strides) proportionally higher (and longer).
  */
-export function rootScaleOf(proportions: BodyProportions): number {
-  return proportions.scale * proportions.legs;
+export function rootScaleOf(variation: PersonVariation): number {
+  return variation.scale * variation.legs;
 }

@@ -1,7 +1,7 @@
 import { BONE_COUNT, BONE_INDEX } from '../skeleton/canonicalSkeleton';
 import { headingOf, removeHeading, rotateFloorVector } from '../math/heading';
 import type { CanonicalClip } from '../motion/bvhImport';
-import { rootScaleOf, scaledBoneOffsets, scaledEndSites, type BodyProportions } from './bodyProportions';
+import { rootScaleOf, scaledBoneOffsets, scaledEndSites, type PersonVariation } from './personVariation';
 import type { Rng } from './rng';
 
 /**
@@ -60,7 +60,7 @@ const HEADING_FRAMES = 15;
  * Places `frameCount` frames of `clip` from `startFrame` in front of the sensor with the given
  * person's proportions. Does not modify the clip. Allocates the result.
  */
-export function placeClip(clip: CanonicalClip, startFrame: number, frameCount: number, placement: SensorPlacement, proportions: BodyProportions): PlacedClip {
+export function placeClip(clip: CanonicalClip, startFrame: number, frameCount: number, placement: SensorPlacement, proportions: PersonVariation): PlacedClip {
   const stride = BONE_COUNT * 4;
   const hips = BONE_INDEX.hips * 4;
   const rotations = clip.rotations.slice(startFrame * stride, (startFrame + frameCount) * stride);

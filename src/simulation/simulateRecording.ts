@@ -3,7 +3,7 @@ import type { RecordedFrame, RecordedJoint, RecordingHeader } from '../recording
 import { PRIVACY_KEEP, SENSOR_JOINTS, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { SENSOR_ORIENTATION_BONE } from '../skeleton/sensorMapping';
 import { applyFailures, createOcclusionMemory } from './applyFailures';
-import { chooseBodyProportions, type BodyProportions } from './bodyProportions';
+import { choosePersonVariation, type PersonVariation } from './personVariation';
 import type { FailureEpisode } from './failureEpisode';
 import { labelCorruptJoints } from './labelCorruptJoints';
 import { chooseSensorPlacement, placeClip, type SensorPlacement } from './placement';
@@ -54,7 +54,7 @@ export interface SimulationSettings {
   readonly startFrame: number;
   readonly frames: number;
   readonly placement: SensorPlacement;
-  readonly proportions: BodyProportions;
+  readonly proportions: PersonVariation;
   /** The clip's initial hips heading that was removed so the person faces the sensor, degrees. */
   readonly removedHeadingDegrees: number;
 }
@@ -91,7 +91,7 @@ export function simulateRecording(clip: CanonicalClip, options: SimulationOption
   const includeTruth = options.includeTruth ?? true;
   const fps = clip.fps;
 
-  const proportions = chooseBodyProportions(createRng(deriveSeed(seed, 'body')));
+  const proportions = choosePersonVariation(createRng(deriveSeed(seed, 'body')));
   const placement = chooseSensorPlacement(createRng(deriveSeed(seed, 'placement')), distance);
   const placed = placeClip(clip, startFrame, frames, placement, proportions);
   const truth = computeTruthPoses(placed, profile);
