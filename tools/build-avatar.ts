@@ -13,7 +13,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { Accessor, Document, NodeIO, type Node as GltfNode } from '@gltf-transform/core';
 import { BONE_COUNT, BONE_PARENT, CANONICAL_BONES, REST_OFFSETS, REST_ROOT_POSITION } from '../src/skeleton/canonicalSkeleton';
 import { buildMannequinMesh } from '../src/render/mannequinMesh';
-import { restJoint } from '../src/render/mannequinParts';
+import { REST_JOINT_POSITIONS } from '../src/skeleton/restPose';
 
 /** Where the built avatar goes, relative to the repository root. */
 export const AVATAR_PATH = 'public/avatar.glb';
@@ -41,8 +41,8 @@ export async function buildAvatarGlb(): Promise<Uint8Array> {
   // Inverse bind matrices [B×16], column-major: every rest rotation is the identity, so each is
   // a pure translation by minus the joint's rest world position.
   const inverseBind = new Float32Array(BONE_COUNT * 16);
-  CANONICAL_BONES.forEach((name, b) => {
-    const [x, y, z] = restJoint(name);
+  CANONICAL_BONES.forEach((_, b) => {
+    const [x, y, z] = REST_JOINT_POSITIONS.subarray(b * 3, b * 3 + 3);
     inverseBind.set([1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, -x, -y, -z, 1], b * 16);
   });
   const skin = document

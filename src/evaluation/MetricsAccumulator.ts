@@ -1,5 +1,6 @@
 import { LOWER_BODY_JOINTS, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import type { TakeMetrics } from './TakeMetricsAccumulator';
+import { percentile } from '../math/statistics';
 
 /**
  * The metrics object of docs/evaluation.md (../shared/spec/evaluation.md), field names as
@@ -172,12 +173,6 @@ export class MetricsAccumulator {
       ms_per_frame: { median: roundOrNull(percentile(sorted, 0.5), 4), p99: roundOrNull(percentile(sorted, 0.99), 4) },
     };
   }
-}
-
-/** Percentile of sorted values (nearest rank, the lower one for the median of an even count); null when empty. */
-export function percentile(sorted: Float64Array, p: number): number | null {
-  if (sorted.length === 0) return null;
-  return sorted[Math.min(sorted.length - 1, Math.max(0, Math.ceil(p * sorted.length) - 1))];
 }
 
 function round(value: number, digits: number): number {

@@ -11,7 +11,7 @@ import { simulateRecording } from '../simulation/simulateRecording';
 import type { FillerKind } from '../synthesis/SynthesisPipeline';
 import type { ReliabilityOptions } from '../synthesis/reliability/reliabilityOptions';
 import { evaluateFilesWithTimes, loadDatabase } from './evaluationCommand';
-import { percentile } from './MetricsAccumulator';
+import { percentile } from '../math/statistics';
 import type { EvaluationReport } from './evaluationReport';
 
 /**

@@ -1,6 +1,6 @@
 import { Quaternion, Vector3 } from 'three';
-import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
-import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKinematics';
+import { BONE_INDEX, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
+import { posedSensorJoints, REST_ROTATIONS } from '../skeleton/restPose';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { canonicalToSensorPosition, sensorToCanonicalPosition } from '../skeleton/sensorSpace';
 import { BodyProportions } from '../synthesis/bodyProportions';
@@ -14,16 +14,12 @@ const ARM_DROP = (80 * Math.PI) / 180;
  * canonical proportions, relative to the torso joint, facing +z (the sensor). Layout [15×3].
  */
 export const NEUTRAL_POSE: Float32Array = (() => {
-  const rotations = new Float32Array(BONE_COUNT * 4);
-  for (let b = 0; b < BONE_COUNT; b++) rotations[b * 4 + 3] = 1;
+  const rotations = REST_ROTATIONS.slice();
   const q = new Quaternion();
   q.setFromAxisAngle(new Vector3(0, 0, 1), -ARM_DROP).toArray(rotations as unknown as number[], BONE_INDEX.leftUpperArm * 4);
   q.setFromAxisAngle(new Vector3(0, 0, 1), ARM_DROP).toArray(rotations as unknown as number[], BONE_INDEX.rightUpperArm * 4);
-  const positions = new Float32Array(BONE_COUNT * 3);
-  const world = new Float32Array(BONE_COUNT * 4);
   const joints = new Float32Array(SENSOR_JOINT_COUNT * 3);
-  forwardKinematics(rotations, [0, 0, 0], REST_OFFSETS, positions, world);
-  sensorJointPositions(positions, world, joints);
+  posedSensorJoints(rotations, [0, 0, 0], REST_OFFSETS, joints);
   const torso = SENSOR_INDEX.torso * 3;
   const out = new Float32Array(SENSOR_JOINT_COUNT * 3);
   for (let j = 0; j < SENSOR_JOINT_COUNT; j++) for (let c = 0; c < 3; c++) out[j * 3 + c] = joints[j * 3 + c] - joints[torso + c];

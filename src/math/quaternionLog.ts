@@ -44,6 +44,11 @@ export function scaledAxisToQuaternion(v: ArrayLike<number>, vOffset: number, ou
   out[outOffset + 3] = Math.cos(angle / 2);
 }
 
+/** Copies `count` quaternions [count×4] between flat arrays, element by element (a subarray view would allocate). */
+export function copyQuaternionsFlat(from: ArrayLike<number>, fromOffset: number, to: Float32Array | Float64Array, toOffset: number, count: number): void {
+  for (let i = 0; i < count * 4; i++) to[toOffset + i] = from[fromOffset + i];
+}
+
 /** out = a · b (Hamilton product) on flat arrays; out may alias a or b. */
 export function multiplyQuaternionsFlat(a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number, out: Float32Array | Float64Array, oo: number): void {
   const ax = a[ao], ay = a[ao + 1], az = a[ao + 2], aw = a[ao + 3];

@@ -90,7 +90,10 @@ export const SENSED_BONES: readonly SensedBone[] = Object.freeze([
   { bone: 'rightLowerLeg', from: 'rightKnee', to: 'rightFoot' },
 ]);
 
+/** Per bone: 1 where the sensor can determine its rotation (listed in SENSED_BONES), else 0. */
+export const SENSABLE_BONE: Uint8Array = Uint8Array.from(CANONICAL_BONES, (bone) => (SENSED_BONES.some((sensed) => sensed.bone === bone) ? 1 : 0));
+
 /** Canonical bones the sensor never determines (M_na): feet and toes (and the fingers the skeleton does not have). */
 export const NEVER_SENSED_BONES: readonly CanonicalBoneName[] = Object.freeze(
-  CANONICAL_BONES.filter((bone) => !SENSED_BONES.some((sensed) => sensed.bone === bone)),
+  CANONICAL_BONES.filter((_, bone) => SENSABLE_BONE[bone] === 0),
 );

@@ -3,7 +3,7 @@ import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKine
 import { PRIVACY_KEEP, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { canonicalToSensorPosition } from '../skeleton/sensorSpace';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
-import { DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from './synthesisConfig';
+import { DEFAULT_SYNTHESIS_CONFIG, MAX_DT, type SynthesisConfig } from './synthesisConfig';
 import { BodyProportions } from './bodyProportions';
 import { HoldFiller } from './holdFiller';
 import type { PoseFiller } from './poseFiller';
@@ -48,17 +48,16 @@ export interface PipelineOptions {
  *    truth by 1 frame where three 2 Hz stages lagged it by 2–2.25.
  *  - SELECTION_SMOOTHING only chooses the segments (the k-NN query and the connection cost):
  *    three One Euro stages at 2 Hz (+4 Hz per m/s). A query with less noise finds segments that
- *    fill the unreliable bones better: with the output's smoothing as the query, the filled
- *    joints of mixed-failure recordings were 5–10 mm further off.
- * Chosen on held-out recordings of every sensor profile at seed base 2000 (window 15, 17, 19;
- * first stage 5, 6, 7 Hz; two or three stages: docs/evaluation.md, "Smoothing"); the figures are
- * reported at seed bases 1000 and 3000.
+ *    fill the unreliable bones better.
+ * Both were chosen on held-out recordings; the settings tried and what each measured are in
+ * docs/evaluation.md, "Smoothing".
  */
 export const OUTPUT_SMOOTHING: Readonly<JointSmoothingSettings> = Object.freeze({
   polynomial: Object.freeze({ window: 17, degree: 2 as const }),
   oneEuro: Object.freeze({ minCutoff: 6, beta: 0.01, derivativeCutoff: 1 }),
   stages: 3,
 });
+/** The steadier smoothing of the same joints that chooses the segments (see OUTPUT_SMOOTHING). */
 export const SELECTION_SMOOTHING: Readonly<JointSmoothingSettings> = Object.freeze({
   polynomial: null,
   oneEuro: Object.freeze({ minCutoff: 2, beta: 0.004, derivativeCutoff: 1 }),
@@ -67,8 +66,6 @@ export const SELECTION_SMOOTHING: Readonly<JointSmoothingSettings> = Object.free
 
 /** Frame interval assumed for the first frame and after a gap, seconds (NiTE2 runs at 30 fps). */
 const DEFAULT_DT = 1 / 30;
-/** Longest interval still treated as continuous motion, seconds. */
-const MAX_DT = 0.5;
 
 /**
  * The per-frame work of the synthesis worker, and exactly what `npm run eval` runs:

@@ -1,12 +1,12 @@
 import { Quaternion, Vector3 } from 'three';
 import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics } from '../skeleton/forwardKinematics';
-import { SENSED_BONES } from '../skeleton/sensorMapping';
+import { SENSABLE_BONE } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { headingOf, removeHeading } from '../math/heading';
-import { multiplyInverseFirstFlat, multiplyInverseSecondFlat, multiplyQuaternionsFlat, quaternionToScaledAxis, scaledAxisToQuaternion } from '../math/quaternionLog';
-import { DEFAULT_SYNTHESIS_CONFIG, type SynthesisConfig } from './synthesisConfig';
+import { copyQuaternionsFlat, multiplyInverseFirstFlat, multiplyInverseSecondFlat, multiplyQuaternionsFlat, quaternionToScaledAxis, scaledAxisToQuaternion } from '../math/quaternionLog';
+import { DEFAULT_SYNTHESIS_CONFIG, isValidConfigValue, MAX_DT, MAX_K, SYNTHESIS_CONFIG_RANGES, type SynthesisConfig } from './synthesisConfig';
 import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from './boneSource';
 import type { FillerProportions } from './poseFiller';
 import type { CanonicalObservation } from './toCanonical';
@@ -24,6 +24,14 @@ export const CONNECTION_HISTORY = 5;
 const HEADING_CUTOFF = 1.5;
 /** How fast the floor estimate from the head and shoulders may sink, m/s (it rises at once). */
 const FLOOR_DECAY = 0.02;
+/**
+ * Weight of one frame in the floor estimate from the sensed feet (an EMA, ≈ 50 frames = 1.7 s
+ * at 30 fps): a floor seen lower than the estimate is taken at once, a higher one slowly, so
+ * one lifted foot does not raise the floor.
+ */
+const FLOOR_FROM_FEET_RATE = 0.02;
+/** Height of the sensed foot joint (the ankle) above the floor for a person of canonical size, metres. */
+const ANKLE_HEIGHT = 0.08;
 /** Lowest hips height of a standing avatar, as a fraction of the standing hips height. */
 const STANDING_FRACTION = 0.95;
 const SENSOR_KEY = -2;
@@ -37,13 +45,6 @@ const parentWorld = new Quaternion();
 const segmentDirection = new Vector3();
 const sensedDirection = new Vector3();
 const directionSwing = new Quaternion();
-
-/** Copies `count` quaternions between flat arrays (no subarray views: they allocate). */
-function copyRotations(from: Float32Array, fromOffset: number, to: Float32Array, toOffset: number, count: number): void {
-  for (let i = 0; i < count * 4; i++) to[toOffset + i] = from[fromOffset + i];
-}
-
-const SENSABLE = Uint8Array.from({ length: BONE_COUNT }, (_, bone) => (SENSED_BONES.some((sensed) => BONE_INDEX[sensed.bone] === bone) ? 1 : 0));
 
 /**
  * Segment synthesis (method.md §2.4): per frame, the output pose r(t) takes every reliable
@@ -93,8 +94,8 @@ export class Synthesizer {
   private filteredHeading = 0;
   private headingKnown = false;
 
-  private readonly candidates = new Int32Array(64);
-  private readonly distances = new Float64Array(64);
+  private readonly candidates = new Int32Array(MAX_K);
+  private readonly distances = new Float64Array(MAX_K);
   private readonly result: Connection = { segment: -1, frame: -1, cost: 0 };
   private readonly query = new Float32Array(BONE_COUNT * 4);
   private readonly mask = new Uint8Array(BONE_COUNT);
@@ -137,8 +138,9 @@ export class Synthesizer {
   /** Changes K, the half-life or privacy; takes effect on the next step. */
   configure(config: Partial<SynthesisConfig>): void {
     const next = { ...this.config, ...config };
-    if (!(Number.isInteger(next.k) && next.k >= 1 && next.k <= this.candidates.length)) throw new RangeError(`K must be a whole number from 1 to ${this.candidates.length} (got ${next.k})`);
-    if (!(next.halfLife > 0 && next.halfLife <= 2)) throw new RangeError(`the half-life must be in (0, 2] seconds (got ${next.halfLife})`);
+    for (const key of ['k', 'halfLife'] as const) {
+      if (!isValidConfigValue(key, next[key])) throw new RangeError(`${key} must be ${SYNTHESIS_CONFIG_RANGES[key]} (got ${next[key]})`);
+    }
     this.config = next;
   }
 
@@ -173,7 +175,7 @@ export class Synthesizer {
    * `selection` (the same joints, smoothed more) is the k-NN query when given; else `observation`.
    */
   step(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: FillerProportions, dt: number, selection: CanonicalObservation = observation): void {
-    dt = dt > 0 && dt < 0.5 ? dt : 1 / this.fps;
+    dt = dt > 0 && dt < MAX_DT ? dt : 1 / this.fps;
     const sensed = observation.boneSensed;
     let mask = 0;
     for (let b = 0; b < BONE_COUNT; b++) if (sensed[b]) mask |= 1 << b;
@@ -189,7 +191,7 @@ export class Synthesizer {
     this.limbReach.apply(reliableJoints, observation.jointPositions, this.rotations, this.rootPosition, proportions.offsets, proportions.scale, dt, this.positions);
     this.pushHistory();
 
-    for (let b = 0; b < BONE_COUNT; b++) this.boneSource[b] = sensed[b] ? SOURCE_SENSOR : SENSABLE[b] ? SOURCE_REPLACED : SOURCE_NEVER_SENSED;
+    for (let b = 0; b < BONE_COUNT; b++) this.boneSource[b] = sensed[b] ? SOURCE_SENSOR : SENSABLE_BONE[b] ? SOURCE_REPLACED : SOURCE_NEVER_SENSED;
     this.lastFrame = this.frame;
     this.frame++;
     this.steps++;
@@ -210,7 +212,7 @@ export class Synthesizer {
     if (bones === 0) {
       // Nothing reliable: look for segments like the pose we show now.
       if (this.historyCount > 0) {
-        copyRotations(this.history, 0, this.query, 0, BONE_COUNT);
+        copyQuaternionsFlat(this.history, 0, this.query, 0, BONE_COUNT);
         this.mask.fill(1);
       } else {
         this.query.fill(0);
@@ -263,13 +265,13 @@ export class Synthesizer {
         const aim = AIM_JOINT[b];
         if (aim >= 0 && aiming && reliableJoints[aim] === 1 && parent >= 0) {
           // Aim from where the output draws the bone at the sensed joint (sensedDirections.ts).
-          copyRotations(observation.worldRotations, o, this.aimed, o, 1);
+          copyQuaternionsFlat(observation.worldRotations, o, this.aimed, o, 1);
           aimBone(this.aimed, b, proportions.offsets, AIM_CHILD[b] * 3, this.drawnJoints, b * 3, observation.jointPositions, aim * 3);
           multiplyInverseFirstFlat(this.world, parent * 4, this.aimed, o, this.target, o);
-        } else if (parent < 0) copyRotations(observation.worldRotations, o, this.target, o, 1);
+        } else if (parent < 0) copyQuaternionsFlat(observation.worldRotations, o, this.target, o, 1);
         else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.target, o);
       } else {
-        copyRotations(this.databaseLocal, o, this.target, o, 1);
+        copyQuaternionsFlat(this.databaseLocal, o, this.target, o, 1);
       }
       const switched = key !== this.sourceKey[b] || (key !== SENSOR_KEY && !continuous);
       if (switched && this.steps > 0) {
@@ -301,12 +303,12 @@ export class Synthesizer {
         decayOffset(this.offsets, this.offsetVelocities, b * 3, 3, halfLife, dt);
       }
       this.sourceKey[b] = key;
-      copyRotations(this.target, o, this.previousTarget, o, 1);
-      copyRotations(this.rotations, o, this.previousOutput, o, 1);
+      copyQuaternionsFlat(this.target, o, this.previousTarget, o, 1);
+      copyQuaternionsFlat(this.rotations, o, this.previousOutput, o, 1);
       // Output = exp(offset) · target.
       scaledAxisToQuaternion(this.offsets, b * 3, s, 0);
       multiplyQuaternionsFlat(s, 0, this.target, o, this.rotations, o);
-      if (parent < 0) copyRotations(this.rotations, o, this.world, o, 1);
+      if (parent < 0) copyQuaternionsFlat(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
     }
     this.outputHeading = headingOf(this.world, hips * 4);
@@ -408,9 +410,8 @@ export class Synthesizer {
     let lowest = Infinity;
     if (reliable[left]) lowest = Math.min(lowest, observation.jointPositions[left * 3 + 1]);
     if (reliable[right]) lowest = Math.min(lowest, observation.jointPositions[right * 3 + 1]);
-    const ankleHeight = 0.08 * proportions.scale;
-    const seen = lowest - ankleHeight;
-    this.floorY = this.floorKnown ? Math.min(this.floorY + 0.02 * (seen - this.floorY), seen) : seen;
+    const seen = lowest - ANKLE_HEIGHT * proportions.scale;
+    this.floorY = this.floorKnown ? Math.min(this.floorY + FLOOR_FROM_FEET_RATE * (seen - this.floorY), seen) : seen;
     this.floorKnown = true;
   }
 
@@ -428,7 +429,7 @@ export class Synthesizer {
     const size = BONE_COUNT * 4;
     this.history.copyWithin(size, 0, (CONNECTION_HISTORY - 1) * size);
     const world = this.world;
-    copyRotations(this.rotations, 0, world, 0, 1);
+    copyQuaternionsFlat(this.rotations, 0, world, 0, 1);
     for (let b = 1; b < BONE_COUNT; b++) multiplyQuaternionsFlat(world, BONE_PARENT[b] * 4, this.rotations, b * 4, world, b * 4);
     const heading = headingOf(this.world, BONE_INDEX.hips * 4);
     for (let b = 0; b < BONE_COUNT; b++) removeHeading(this.world, b * 4, heading, this.history, b * 4);

@@ -1,25 +1,8 @@
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
+import { REST_SENSOR_JOINTS, restSensorDistance } from '../skeleton/restPose';
 import { RobustRunningMean } from './reliability/robustRunningMean';
-
-/**
- * Online estimate of the tracked person's bone lengths from the reliable sensor joints.
- *
- * Each measurement is a distance between two sensor joints divided by the same distance on
- * the canonical skeleton (REST_OFFSETS plus the sensor sites of sensorMapping.ts), i.e. a
- * ratio near 1 for a person of canonical size. Left and right limbs are pooled into one
- * measurement. Per measurement (RobustRunningMean):
- *   - warm-up: plain mean of the first WARM_UP_SAMPLES plausible ratios (inside
- *     [MIN_RATIO, MAX_RATIO]);
- *   - then a slow exponential moving average (EMA_RATE per frame, ≈ 3 s time constant at
- *     30 fps) that ignores ratios more than OUTLIER_FRACTION away from the estimate;
- *   - after RESTART_AFTER consecutive rejections the estimate was wrong (e.g. a warm-up on a
- *     bad pose): the warm-up starts again.
- * `scale` is the median of the measured ratios; bones nobody measures (toes; the legs and the
- * pelvis in privacy mode, where hips, knees and feet are never sent) are scaled by it.
- *
- * No allocation per update: all state is in preallocated typed arrays.
- */
+import { medianInPlace } from '../math/statistics';
 
 /** Kinds of measurement, by index into the state arrays. */
 const MEASUREMENTS = [
@@ -60,25 +43,16 @@ export const RESTART_AFTER = 90;
 /** Pseudo joint index for the midpoint of the two hips. */
 const MID_HIP = -1;
 
-function vectorLength(offsets: ArrayLike<number>, bone: number): number {
-  return Math.hypot(offsets[bone * 3], offsets[bone * 3 + 1], offsets[bone * 3 + 2]);
+/** Distance (m) between sensor joints a and b (MID_HIP = the hips' midpoint) on the rest pose. */
+function restDistance(a: number, b: number): number {
+  if (b !== MID_HIP) return restSensorDistance(a, b);
+  const j = REST_SENSOR_JOINTS;
+  const l = SENSOR_INDEX.leftHip * 3;
+  const r = SENSOR_INDEX.rightHip * 3;
+  return Math.hypot(j[a * 3] - (j[l] + j[r]) / 2, j[a * 3 + 1] - (j[l + 1] + j[r + 1]) / 2, j[a * 3 + 2] - (j[l + 2] + j[r + 2]) / 2);
 }
 
-const O = REST_OFFSETS;
 const BI = BONE_INDEX;
-/** Canonical lengths (m) of each measurement on the rest skeleton, with the sensor sites. */
-const CANONICAL_LENGTH = Float64Array.from([
-  vectorLength(O, BI.leftLowerArm), // shoulder → elbow
-  vectorLength(O, BI.leftHand) + 0.05, // elbow → hand: forearm plus the hand site (sensorMapping)
-  vectorLength(O, BI.leftLowerLeg), // hip → knee
-  vectorLength(O, BI.leftFoot), // knee → foot
-  2 * Math.abs(O[BI.leftUpperLeg * 3]), // hip → hip
-  2 * Math.abs(O[BI.leftShoulder * 3] + O[BI.leftUpperArm * 3]), // shoulder → shoulder
-  vectorLength(O, BI.upperChest) + vectorLength(O, BI.neck), // torso (chest joint) → neck
-  vectorLength(O, BI.spine) + vectorLength(O, BI.chest) + Math.abs(O[BI.leftUpperLeg * 3 + 1]), // torso → mid-hip
-  vectorLength(O, BI.head) + 0.09, // neck → head centre (head site)
-]);
-
 /** Flattened joint pairs: [measurement][pair][2], −2 = unused slot. */
 const PAIR_JOINTS = new Int8Array(MEASUREMENT_COUNT * 4).fill(-2);
 /** Per bone: the measurement that scales it, or −1 (scaled by `scale`). */
@@ -92,8 +66,26 @@ MEASUREMENTS.forEach((measurement, m) => {
   });
   for (const bone of measurement.bones) BONE_MEASUREMENT[BI[bone]] = m;
 });
+/** Canonical length (m) of each measurement: its first joint pair on the rest pose, sensor sites included. */
+const CANONICAL_LENGTH = Float64Array.from({ length: MEASUREMENT_COUNT }, (_, m) => restDistance(PAIR_JOINTS[m * 4], PAIR_JOINTS[m * 4 + 1]));
 
-/** Person's bone offsets and size, estimated online from reliable frames. */
+/**
+ * Online estimate of the tracked person's bone lengths from the reliable sensor joints.
+ *
+ * Each measurement is a distance between two sensor joints divided by the same distance on
+ * the rest pose of the canonical skeleton (REST_SENSOR_JOINTS), i.e. a
+ * ratio near 1 for a person of canonical size. Left and right limbs are pooled into one
+ * measurement. Per measurement (RobustRunningMean):
+ *   - warm-up: plain mean of the first WARM_UP_SAMPLES plausible ratios (inside
+ *     [MIN_RATIO, MAX_RATIO]);
+ *   - then a slow exponential moving average (EMA_RATE per frame, ≈ 3 s time constant at
+ *     30 fps) that ignores ratios more than OUTLIER_FRACTION away from the estimate;
+ *   - after RESTART_AFTER consecutive rejections the estimate was wrong (e.g. a warm-up on a
+ *     bad pose): the warm-up starts again.
+ * `scale` is the median of the measured ratios; bones nobody measures (toes; the legs and the
+ * pelvis in privacy mode, where hips, knees and feet are never sent) are scaled by it.
+ * No allocation per update: all state is in preallocated typed arrays.
+ */
 export class BodyProportions {
   /** [B×3] REST_OFFSETS scaled to the person, metres. */
   readonly offsets: Float32Array = new Float32Array(BONE_COUNT * 3);
@@ -163,20 +155,8 @@ export class BodyProportions {
   private recompute(): void {
     let n = 0;
     for (let m = 0; m < MEASUREMENT_COUNT; m++) if (this.measured[m] === 1) this.sortScratch[n++] = this.ratios[m];
-    if (n > 0) {
-      // Insertion sort of the n ratios in place (no subarray view: nothing is allocated).
-      const values = this.sortScratch;
-      for (let i = 1; i < n; i++) {
-        const value = values[i];
-        let k = i - 1;
-        while (k >= 0 && values[k] > value) {
-          values[k + 1] = values[k];
-          k--;
-        }
-        values[k + 1] = value;
-      }
-      this.scale = n % 2 === 1 ? values[(n - 1) / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
-    }
+    // The first n entries of the scratch are sorted in place (no subarray view: nothing is allocated).
+    if (n > 0) this.scale = medianInPlace(this.sortScratch, n);
     for (let bone = 0; bone < BONE_COUNT; bone++) {
       const m = BONE_MEASUREMENT[bone];
       const factor = m >= 0 && this.measured[m] === 1 ? this.ratios[m] : this.scale;

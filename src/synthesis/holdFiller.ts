@@ -1,13 +1,12 @@
 import { BONE_COUNT, BONE_INDEX, BONE_PARENT } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics } from '../skeleton/forwardKinematics';
-import { SENSED_BONES } from '../skeleton/sensorMapping';
+import { SENSABLE_BONE } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
-import { multiplyInverseFirstFlat, multiplyQuaternionsFlat } from '../math/quaternionLog';
+import { copyQuaternionsFlat, multiplyInverseFirstFlat, multiplyQuaternionsFlat } from '../math/quaternionLog';
 import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from './boneSource';
 import type { FillerProportions, PoseFiller } from './poseFiller';
 import type { CanonicalObservation } from './toCanonical';
 
-const SENSABLE = Uint8Array.from({ length: BONE_COUNT }, (_, bone) => (SENSED_BONES.some((sensed) => BONE_INDEX[sensed.bone] === bone) ? 1 : 0));
 const ORIGIN: readonly number[] = [0, 0, 0];
 
 /**
@@ -48,12 +47,12 @@ export class HoldFiller implements PoseFiller {
       const parent = BONE_PARENT[b];
       if (sensed[b] === 1) {
         // Local = (output world of the parent)⁻¹ · sensed world.
-        if (parent < 0) this.rotations.set(observation.worldRotations.subarray(o, o + 4), o);
+        if (parent < 0) copyQuaternionsFlat(observation.worldRotations, o, this.rotations, o, 1);
         else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.rotations, o);
       }
-      if (parent < 0) this.world.set(this.rotations.subarray(o, o + 4), o);
+      if (parent < 0) copyQuaternionsFlat(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
-      this.boneSource[b] = sensed[b] === 1 ? SOURCE_SENSOR : SENSABLE[b] === 1 ? SOURCE_REPLACED : SOURCE_NEVER_SENSED;
+      this.boneSource[b] = sensed[b] === 1 ? SOURCE_SENSOR : SENSABLE_BONE[b] === 1 ? SOURCE_REPLACED : SOURCE_NEVER_SENSED;
     }
     if (observation.rootSensed && sensed[BONE_INDEX.hips] === 1) {
       this.rootPosition.set(observation.rootPosition);

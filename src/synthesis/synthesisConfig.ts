@@ -8,9 +8,32 @@ export interface SynthesisConfig {
   halfLife: number;
 }
 
-/**
- * Defaults. Half-life 0.15 s, measured with npm run eval:heldout (seed base 1000): against 0.1 s
- * it lowers the mixed-scenario filled error from 118.5 to 100.9 mm and privacy jitter from 1.53 to
- * 1.48 × the truth's; 0.2 s gains nothing more.
- */
+/** Defaults. The half-life was chosen with npm run eval:heldout (docs/evaluation.md, "Tuning"). */
 export const DEFAULT_SYNTHESIS_CONFIG: Readonly<SynthesisConfig> = Object.freeze({ privacy: false, k: 10, halfLife: 0.15 });
+
+/** Longest frame interval still treated as continuous motion, seconds; a longer gap counts as one frame. */
+export const MAX_DT = 0.5;
+
+/** Largest K: the Synthesizer's candidate buffers hold this many segments. */
+export const MAX_K = 64;
+/** Longest half-life, seconds: past 2 s a switch of source is still visible seconds later. */
+export const MAX_HALF_LIFE = 2;
+
+/** What a valid value of each key is, in words (for error messages). */
+export const SYNTHESIS_CONFIG_RANGES: Readonly<Record<keyof SynthesisConfig, string>> = Object.freeze({
+  privacy: 'true or false',
+  k: `a whole number from 1 to ${MAX_K}`,
+  halfLife: `seconds in (0, ${MAX_HALF_LIFE}]`,
+});
+
+/** Whether `value` is a valid value of config key `key` (SYNTHESIS_CONFIG_RANGES says which are). */
+export function isValidConfigValue(key: keyof SynthesisConfig, value: unknown): boolean {
+  switch (key) {
+    case 'privacy':
+      return typeof value === 'boolean';
+    case 'k':
+      return Number.isInteger(value) && (value as number) >= 1 && (value as number) <= MAX_K;
+    case 'halfLife':
+      return typeof value === 'number' && value > 0 && value <= MAX_HALF_LIFE;
+  }
+}

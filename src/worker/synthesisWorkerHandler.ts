@@ -6,7 +6,7 @@ import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { DatabaseDownloadError, downloadSegmentDatabase } from './downloadSegmentDatabase';
 import type { PoseMessage, WorkerErrorCode, WorkerReply, WorkerRequest } from './messages';
-import type { SynthesisConfig } from '../synthesis/synthesisConfig';
+import { DEFAULT_SYNTHESIS_CONFIG, isValidConfigValue, SYNTHESIS_CONFIG_RANGES, type SynthesisConfig } from '../synthesis/synthesisConfig';
 
 /** Posts a reply with an optional transfer list (the worker's postMessage, or a test's). */
 export type PostReply = (reply: WorkerReply, transfer?: Transferable[]) => void;
@@ -14,7 +14,7 @@ export type PostReply = (reply: WorkerReply, transfer?: Transferable[]) => void;
 /** Downloads segments.bin for an init with `databaseUrl` (downloadSegmentDatabase, or a test's). */
 export type DownloadDatabase = (url: string) => Promise<ArrayBuffer>;
 
-const CONFIG_KEYS: readonly (keyof SynthesisConfig)[] = ['privacy', 'k', 'halfLife'];
+const CONFIG_KEYS = Object.keys(SYNTHESIS_CONFIG_RANGES) as readonly (keyof SynthesisConfig)[];
 
 /**
  * The synthesis worker's message loop, without the worker: it owns the database and the
@@ -113,7 +113,7 @@ export class SynthesisWorkerHandler {
   /** Validates a config object; posts BAD_MESSAGE and returns null when it is not one. */
   private checkConfig(id: number, config: unknown): Partial<SynthesisConfig> | null {
     if (!config || typeof config !== 'object') {
-      this.error(id, 'BAD_MESSAGE', 'config must be an object like {privacy: true, k: 10, halfLife: 0.1}');
+      this.error(id, 'BAD_MESSAGE', `config must be an object like ${JSON.stringify(DEFAULT_SYNTHESIS_CONFIG)}`);
       return null;
     }
     const out: Partial<SynthesisConfig> = {};
@@ -122,9 +122,7 @@ export class SynthesisWorkerHandler {
         this.error(id, 'BAD_MESSAGE', `unknown config key ${JSON.stringify(key)}; known keys: ${CONFIG_KEYS.join(', ')}`);
         return null;
       }
-      if (key === 'privacy' && typeof value !== 'boolean') return this.badValue(id, key, 'true or false');
-      if (key === 'k' && !(Number.isInteger(value) && (value as number) >= 1 && (value as number) <= 64)) return this.badValue(id, key, 'a whole number from 1 to 64');
-      if (key === 'halfLife' && !(typeof value === 'number' && value > 0 && value <= 2)) return this.badValue(id, key, 'seconds in (0, 2]');
+      if (!isValidConfigValue(key as keyof SynthesisConfig, value)) return this.badValue(id, key, SYNTHESIS_CONFIG_RANGES[key as keyof SynthesisConfig]);
       (out as Record<string, unknown>)[key] = value;
     }
     return out;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { MetricsAccumulator, percentile } from '../../src/evaluation/MetricsAccumulator';
+import { MetricsAccumulator } from '../../src/evaluation/MetricsAccumulator';
 
 function mask(indices: number[]): Uint8Array {
   const out = new Uint8Array(15);
@@ -69,12 +69,5 @@ describe('MetricsAccumulator', () => {
       ms_per_frame: { median: null, p99: null },
     });
     expect(new MetricsAccumulator(false).toJson().detect).toBeNull();
-  });
-
-  it('must take the nearest-rank percentile', () => {
-    const sorted = Float64Array.from({ length: 100 }, (_, i) => i + 1);
-    expect(percentile(sorted, 0.5)).toBe(50);
-    expect(percentile(sorted, 0.99)).toBe(99);
-    expect(percentile(new Float64Array(0), 0.5)).toBeNull();
   });
 });

@@ -3,6 +3,7 @@ import { BONE_COUNT, BONE_INDEX, BONE_MIRROR, CANONICAL_BONES } from '../../src/
 import { SENSOR_INDEX, SENSOR_JOINTS, SENSOR_JOINTS_WITHOUT_ORIENTATION, type SensorJointName } from '../../src/skeleton/sensorJoints';
 import {
   NEVER_SENSED_BONES,
+  SENSABLE_BONE,
   SENSED_BONES,
   SENSOR_JOINT_SITES,
   SENSOR_ORIENTATION_BONE,
@@ -61,5 +62,13 @@ describe('sensorMapping', () => {
     // never come from the sensor. Hands continue their forearms (the wrist is not measured).
     for (const bone of ['leftFoot', 'rightFoot', 'leftToes', 'rightToes'] as const) expect(NEVER_SENSED_BONES).toContain(bone);
     for (const bone of ['leftHand', 'rightHand'] as const) expect(sensed).toContain(bone);
+  });
+
+  it('must mark as sensable exactly the bones SENSED_BONES lists', () => {
+    for (let bone = 0; bone < BONE_COUNT; bone++) {
+      expect(SENSABLE_BONE[bone]).toBe(SENSED_BONES.some((entry) => BONE_INDEX[entry.bone] === bone) ? 1 : 0);
+    }
+    expect(SENSABLE_BONE[BONE_INDEX.leftUpperArm]).toBe(1);
+    expect(SENSABLE_BONE[BONE_INDEX.leftToes]).toBe(0);
   });
 });

@@ -2,21 +2,16 @@ import { describe, expect, it } from 'vitest';
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../../src/skeleton/canonicalSkeleton';
 import { PRIVACY_KEEP, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { Synthesizer } from '../../src/synthesis/Synthesizer';
+import { forwardKinematics } from '../../src/skeleton/forwardKinematics';
 import { toCanonical, createCanonicalObservation } from '../../src/synthesis/toCanonical';
 import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/synthesis/boneSource';
 import { restClip, sinusoidalClip } from '../motion/canonicalClips';
 import { axisAngle } from '../math/quaternionHelpers';
-import { databaseFrom, sensorFrameOfPose, smallDatabase } from './synthesisTestKit';
+import { ALL_RELIABLE, CANONICAL_PROPORTIONS, databaseFrom, sensorFrameOfPose, smallDatabase, restPose } from './synthesisTestKit';
 import type { SensorFrame } from '../../src/synthesis/sensorFrame';
 
-const proportions = { offsets: REST_OFFSETS, scale: 1 };
-const ALL = new Uint8Array(SENSOR_JOINT_COUNT).fill(1);
-
-function restPose(): Float32Array {
-  const rotations = new Float32Array(BONE_COUNT * 4);
-  for (let b = 0; b < BONE_COUNT; b++) rotations[b * 4 + 3] = 1;
-  return rotations;
-}
+const proportions = CANONICAL_PROPORTIONS;
+const ALL = ALL_RELIABLE;
 
 /** Runs one frame through toCanonical (with `reliable`) and the synthesizer. */
 function run(synthesizer: Synthesizer, frame: SensorFrame, reliable: Uint8Array) {
@@ -42,10 +37,11 @@ describe('Synthesizer', () => {
     const afterFirst = synthesizer.selections;
     const segment = synthesizer.segment;
     const stop = database.segmentRanges[segment * 3 + 1];
-    if (synthesizer.frame < stop) {
-      run(synthesizer, frame, ALL);
-      expect(synthesizer.selections).toBe(afterFirst);
-    }
+    // The first choice leaves frames of its segment to play: the next step is mid-segment.
+    expect(synthesizer.frame).toBeLessThan(stop);
+    run(synthesizer, frame, ALL);
+    expect(synthesizer.selections).toBe(afterFirst);
+    expect(synthesizer.segment).toBe(segment);
     const withoutLeftArm = ALL.slice();
     withoutLeftArm[SENSOR_INDEX.leftElbow] = 0;
     withoutLeftArm[SENSOR_INDEX.leftHand] = 0;
@@ -96,12 +92,13 @@ describe('Synthesizer', () => {
     expect(synthesizer.boneSource[BONE_INDEX.leftFoot]).toBe(SOURCE_NEVER_SENSED);
     expect(synthesizer.boneSource[BONE_INDEX.leftShoulder]).toBe(SOURCE_SENSOR);
     expect(observation.boneSensed[BONE_INDEX.leftUpperArm]).toBe(1);
-    // Left hand sits where the sensor put it (FK of the output with the same proportions).
-    const hand = synthesizer.positions.subarray(BONE_INDEX.leftHand * 3, BONE_INDEX.leftHand * 3 + 3);
-    const expected = sensorFrameOfPose(pose, [0, 1, -2.5]).positions.subarray(SENSOR_INDEX.leftElbow * 3, SENSOR_INDEX.leftElbow * 3 + 3);
-    const elbow = synthesizer.positions.subarray(BONE_INDEX.leftLowerArm * 3, BONE_INDEX.leftLowerArm * 3 + 3);
-    expect(Math.hypot(elbow[0] * 1000 - expected[0], elbow[1] * 1000 - expected[1], -elbow[2] * 1000 - expected[2])).toBeLessThan(15);
-    expect(hand.length).toBe(3);
+    // The left elbow and wrist sit where the sensed pose puts them (FK of the output with the same proportions).
+    const truth = new Float32Array(BONE_COUNT * 3);
+    forwardKinematics(pose, [0, 1, -2.5], REST_OFFSETS, truth, new Float32Array(BONE_COUNT * 4));
+    for (const bone of [BONE_INDEX.leftLowerArm, BONE_INDEX.leftHand]) {
+      const p = synthesizer.positions;
+      expect(Math.hypot(p[bone * 3] - truth[bone * 3], p[bone * 3 + 1] - truth[bone * 3 + 1], p[bone * 3 + 2] - truth[bone * 3 + 2])).toBeLessThan(0.015);
+    }
   });
 
   it('must leave no step in rotation or angular velocity when a bone switches from sensor to segment', () => {
@@ -189,12 +186,14 @@ describe('Synthesizer', () => {
     const standing = databaseFrom([restClip('stand', 120, [0, 1, 0]), sinusoidalClip('swing', 100, 1)]);
     const synthesizer = new Synthesizer(standing, { privacy: true });
     const ankles: number[][] = [];
+    let hipsTravel = 0;
     for (let i = 0; i < 60; i++) {
       // The person sways 8 cm sideways and back over two seconds.
       const x = 0.08 * Math.sin((Math.PI * i) / 60);
       run(synthesizer, sensorFrameOfPose(restPose(), [x, 1, -2.5], 0, PRIVACY_KEEP), PRIVACY_KEEP);
       const p = synthesizer.positions;
       ankles.push([p[BONE_INDEX.leftFoot * 3], p[BONE_INDEX.leftFoot * 3 + 2], p[BONE_INDEX.rightFoot * 3], p[BONE_INDEX.rightFoot * 3 + 2]]);
+      hipsTravel = Math.max(hipsTravel, Math.abs(p[BONE_INDEX.hips * 3] - ankles[0][0] / 2 - ankles[0][2] / 2));
     }
     // The hips follow the neck, the planted ankles stay (within 1 cm) where they were planted.
     expect(Math.abs(synthesizer.rootPosition[0])).toBeLessThan(0.09);
@@ -202,8 +201,7 @@ describe('Synthesizer', () => {
     for (let i = settledFrom; i < ankles.length; i++) {
       for (let c = 0; c < 4; c++) expect(Math.abs(ankles[i][c] - ankles[settledFrom][c])).toBeLessThan(0.01);
     }
-    // And the body did move: the hips are not where they started.
-    const hipsTravel = Math.abs(synthesizer.positions[BONE_INDEX.hips * 3]);
-    expect(hipsTravel).toBeGreaterThanOrEqual(0);
+    // And the body did move: the hips swayed sideways over the planted feet (the neck went 8 cm).
+    expect(hipsTravel).toBeGreaterThan(0.04);
   });
 });

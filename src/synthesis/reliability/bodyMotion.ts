@@ -1,4 +1,5 @@
 import { SENSOR_INDEX } from '../../skeleton/sensorJoints';
+import { medianInPlace } from '../../math/statistics';
 
 /**
  * A point that moves with the body, robust to a few wrong joints: the component-wise median of
@@ -32,22 +33,8 @@ export function bodyCentre(positions: ArrayLike<number>, usable: ArrayLike<numbe
       if (usable[j] !== 1) continue;
       values[n++] = positions[j * 3 + axis];
     }
-    if (n > 0) out[axis] = median(values, n);
+    if (n > 0) out[axis] = medianInPlace(values, n);
   }
   return n;
 }
 
-/** Median of values[0..n) (sorted in place: an insertion sort, n ≤ 6); 0 for n = 0. */
-export function median(list: Float64Array, n: number): number {
-  if (n === 0) return 0;
-  for (let i = 1; i < n; i++) {
-    const value = list[i];
-    let k = i - 1;
-    while (k >= 0 && list[k] > value) {
-      list[k + 1] = list[k];
-      k--;
-    }
-    list[k + 1] = value;
-  }
-  return n % 2 === 1 ? list[(n - 1) >> 1] : (list[n / 2 - 1] + list[n / 2]) / 2;
-}

@@ -1,8 +1,8 @@
-import { BONE_COUNT, REST_OFFSETS } from '../../skeleton/canonicalSkeleton';
-import { forwardKinematics, sensorJointPositions } from '../../skeleton/forwardKinematics';
-import { SENSOR_INDEX, SENSOR_JOINT_COUNT, type SensorJointName } from '../../skeleton/sensorJoints';
+import { REST_SENSOR_JOINTS } from '../../skeleton/restPose';
+import { SENSOR_INDEX, type SensorJointName } from '../../skeleton/sensorJoints';
 import { jointNoiseSigma } from './depthNoise';
 import { RobustRunningMean } from './robustRunningMean';
+import { medianInPlace } from '../../math/statistics';
 
 /**
  * Cue (c), pose constraints on lengths: the distance between two joints joined by bone (or by a
@@ -55,16 +55,7 @@ export const EDGE_NAMES: readonly string[] = EDGE_SPECS.map((edge) => `${edge.a}
 export const UNLEARNED_TOLERANCE = 0.3;
 
 /** Canonical edge lengths (m) on the rest pose with canonical proportions. */
-export const CANONICAL_EDGE_LENGTHS: Float32Array = (() => {
-  const rotations = new Float32Array(BONE_COUNT * 4);
-  for (let bone = 0; bone < BONE_COUNT; bone++) rotations[bone * 4 + 3] = 1;
-  const positions = new Float32Array(BONE_COUNT * 3);
-  const world = new Float32Array(BONE_COUNT * 4);
-  const joints = new Float32Array(SENSOR_JOINT_COUNT * 3);
-  forwardKinematics(rotations, [0, 1, 0], REST_OFFSETS, positions, world);
-  sensorJointPositions(positions, world, joints);
-  return Float32Array.from({ length: EDGE_COUNT }, (_, e) => distance(joints, EDGE_JOINTS[e * 2], EDGE_JOINTS[e * 2 + 1]));
-})();
+export const CANONICAL_EDGE_LENGTHS: Float32Array = Float32Array.from({ length: EDGE_COUNT }, (_, e) => distance(REST_SENSOR_JOINTS, EDGE_JOINTS[e * 2], EDGE_JOINTS[e * 2 + 1]));
 
 function distance(positions: ArrayLike<number>, a: number, b: number): number {
   return Math.hypot(positions[a * 3] - positions[b * 3], positions[a * 3 + 1] - positions[b * 3 + 1], positions[a * 3 + 2] - positions[b * 3 + 2]);
@@ -88,9 +79,8 @@ export const EDGE_RESTART_AFTER = 90;
  * against the database's lengths could otherwise never be learned. The median of
  * CALIBRATION_SAMPLES samples, each within [CALIBRATION_MIN_RATIO, CALIBRATION_MAX_RATIO] of the
  * canonical length × the person's scale, becomes the length (a failure in fewer than half of the
- * samples cannot move a median). The band around it stays the database's: widening it by the
- * calibration's own spread (2 or 3 × 1.4826 × MAD) cost jumps F1 0.87 → 0.83 on held-out NiTE2
- * recordings and gained nothing on Kinect v1 ones (docs/reliability.md). An edge that then fails
+ * samples cannot move a median). The band around it stays the database's (widening it by the
+ * calibration's own spread was tried and lost jumps: docs/reliability.md). An edge that then fails
  * for RECALIBRATE_AFTER frames in a row while its joints are tracked and steady is measured again.
  */
 export const CALIBRATION_SAMPLES = 45;
@@ -185,17 +175,8 @@ export class EdgeLengths {
   private median(e: number, count: number): number {
     const sorted = this.sorted;
     for (let i = 0; i < count; i++) sorted[i] = this.samples[e * CALIBRATION_SAMPLES + i];
-    // Only the first `count` entries are sorted: an insertion sort, since the typed array's sort would take all of it.
-    for (let i = 1; i < count; i++) {
-      const value = sorted[i];
-      let k = i - 1;
-      while (k >= 0 && sorted[k] > value) {
-        sorted[k + 1] = sorted[k];
-        k--;
-      }
-      sorted[k + 1] = value;
-    }
-    return count % 2 === 1 ? sorted[(count - 1) >> 1] : (sorted[count / 2 - 1] + sorted[count / 2]) / 2;
+    // Only the first `count` entries are sorted (the typed array's sort would take all of it).
+    return medianInPlace(sorted, count);
   }
 }
 

@@ -73,8 +73,7 @@ export function interferenceCue(positions: Float32Array, candidate: Uint8Array, 
 
 /**
  * Forearm length score under which a forearm still "fits" (a quarter of the length tolerance):
- * measured on the interference scenario, 0.2 → 0.4 trades merged elbows caught for true elbows
- * of a merged hand pulled in wrongly; 1 (the length test itself) pulled in most of them.
+ * higher catches more merged elbows and pulls in more true ones (docs/evaluation.md, "Tuning").
  */
 export const MERGED_FOREARM_FIT = 0.25;
 

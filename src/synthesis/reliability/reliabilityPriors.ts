@@ -1,10 +1,11 @@
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../../skeleton/canonicalSkeleton';
-import { forwardKinematics, sensorJointPositions } from '../../skeleton/forwardKinematics';
+import { posedSensorJoints } from '../../skeleton/restPose';
 import { SENSOR_JOINT_COUNT } from '../../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../../database/SegmentDatabase';
 import { decodeRotation, ROTATION_BYTES } from '../../database/rotationCodec';
 import { averageQuaternions } from '../../math/quaternionAverage';
 import { bodyCentre } from './bodyMotion';
+import { percentile } from '../../math/statistics';
 
 /**
  * What the reliability cues take from the segment database beyond its `limits` and `coverage`
@@ -38,13 +39,8 @@ export function reliabilityPriors(database: SegmentDatabase): ReliabilityPriors 
   return priors;
 }
 
-/** Quantile of the values (sorted in place). */
-function quantile(values: Float32Array, p: number): number {
-  if (values.length === 0) return 0;
-  const sorted = values.sort();
-  return sorted[Math.min(sorted.length - 1, Math.floor(p * sorted.length))];
-}
-
+/** The jump limit of a joint: this quantile of its displacement between consecutive frames. */
+const JUMP_LIMIT_QUANTILE = 0.999;
 /** Frame pairs sampled for the jump limits (evenly over the database; a 1M-frame database stays cheap). */
 export const JUMP_LIMIT_SAMPLES = 6000;
 /** Bones the sensor may leave out between sensed ones (the clavicles, when the neck is missing). */
@@ -72,8 +68,6 @@ export function computeReliabilityPriors(database: SegmentDatabase): Reliability
   }
   const step = Math.max(1, pairs.length / JUMP_LIMIT_SAMPLES);
   const rotations = new Float32Array(BONE_COUNT * 4);
-  const positions = new Float32Array(BONE_COUNT * 3);
-  const world = new Float32Array(BONE_COUNT * 4);
   const root = new Float32Array(3);
   const joints = [new Float32Array(SENSOR_JOINT_COUNT * 3), new Float32Array(SENSOR_JOINT_COUNT * 3)];
   const centres = [new Float64Array(3), new Float64Array(3)];
@@ -86,8 +80,7 @@ export function computeReliabilityPriors(database: SegmentDatabase): Reliability
       const f = first + i;
       for (let b = 0; b < BONE_COUNT; b++) decodeRotation(database.rotations, (f * BONE_COUNT + b) * ROTATION_BYTES, rotations, b * 4);
       for (let axis = 0; axis < 3; axis++) root[axis] = database.rootPositions[f * 3 + axis] / 1000;
-      forwardKinematics(rotations, root, REST_OFFSETS, positions, world);
-      sensorJointPositions(positions, world, joints[i]);
+      posedSensorJoints(rotations, root, REST_OFFSETS, joints[i]);
       bodyCentre(joints[i], usable, centres[i]);
     }
     const [a, b] = joints;
@@ -98,6 +91,6 @@ export function computeReliabilityPriors(database: SegmentDatabase): Reliability
       displacements[j][k] = Math.hypot(b[j * 3] - a[j * 3] - bx, b[j * 3 + 1] - a[j * 3 + 1] - by, b[j * 3 + 2] - a[j * 3 + 2] - bz);
     }
   }
-  const jumpLimits = Float32Array.from(displacements, (list) => quantile(list, 0.999));
+  const jumpLimits = Float32Array.from(displacements, (list) => percentile(list.sort(), JUMP_LIMIT_QUANTILE) ?? 0);
   return { meanLocal, jumpLimits };
 }

@@ -1,3 +1,5 @@
+import { medianInPlace } from '../../math/statistics';
+
 /**
  * A bank of robust running estimates of slowly varying quantities (bone-length ratios, edge
  * lengths), one slot each, in preallocated typed arrays (no allocation per sample):
@@ -98,8 +100,7 @@ export class RobustRunningMean {
     const n = this.settings.warmUpSamples;
     const sorted = this.sorted;
     for (let i = 0; i < n; i++) sorted[i] = this.samples[slot * n + i];
-    sorted.sort();
-    const median = n % 2 === 1 ? sorted[(n - 1) >> 1] : (sorted[n / 2 - 1] + sorted[n / 2]) / 2;
+    const median = medianInPlace(sorted, n);
     let sum = 0;
     let kept = 0;
     for (let i = 0; i < n; i++) {

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SENSOR_INDEX } from '../../../src/skeleton/sensorJoints';
-import { bodyCentre, median } from '../../../src/synthesis/reliability/bodyMotion';
+import { bodyCentre } from '../../../src/synthesis/reliability/bodyMotion';
 
 describe('bodyMotion', () => {
   it('must take the median of the core joints, unmoved by one jumping joint', () => {
@@ -11,7 +11,5 @@ describe('bodyMotion', () => {
     const out = new Float64Array(3);
     expect(bodyCentre(positions, new Uint8Array(15).fill(1), out)).toBe(6);
     expect(out[0]).toBe(1);
-    expect(median(Float64Array.from([3, 1, 2, 10]), 4)).toBe(2.5);
-    expect(median(new Float64Array(3), 0)).toBe(0);
   });
 });
