@@ -6,6 +6,7 @@ import { fileURLToPath } from 'node:url';
 import { WebSocket } from 'ws';
 import { startBridge } from '../server/bridge';
 import { createSyntheticSource } from '../server/syntheticSource';
+import { percentile } from '../src/math/statistics';
 
 /**
  * npm run bench:bridge [-- --json] [--seconds S] [--levels 1,100,500] [--viewer-processes 2]
@@ -49,7 +50,7 @@ async function runBridgeWorker(): Promise<void> {
     if (message.type === 'mark') {
       const sorted = Float64Array.from(emitDurations).sort();
       emitDurations = [];
-      const sendLoop = { p50: percentile(sorted, 50), p99: percentile(sorted, 99) };
+      const sendLoop = { p50: percentileMs(sorted, 50), p99: percentileMs(sorted, 99) };
       process.send?.({ type: 'mark', cpu: process.cpuUsage(), wall: performance.now(), stats: bridge.stats(), loopDelay: loopDelay(delays), sendLoop });
     }
     if (message.type === 'stop') void bridge.close().then(() => process.exit(0));
@@ -152,9 +153,9 @@ async function clockOffset(child: ChildProcess): Promise<number> {
   return best.offset;
 }
 
-function percentile(sorted: Float64Array, p: number): number {
-  if (sorted.length === 0) return Number.NaN;
-  return sorted[Math.min(sorted.length - 1, Math.floor((p / 100) * sorted.length))];
+/** p in [0, 100] of sorted samples (math/statistics.ts's convention); NaN when empty. */
+function percentileMs(sorted: Float64Array, p: number): number {
+  return percentile(sorted, p / 100) ?? Number.NaN;
 }
 
 /** Busy and total CPU time of the whole machine so far, ms (Linux /proc/stat), or null elsewhere. */
@@ -232,7 +233,7 @@ async function runOrchestrator(argv: string[]): Promise<void> {
       log(`${level} viewers: machine ${cpus().length} cores ${round((100 * busyMs) / capacityMs, 0)}% busy; bridge ${round((100 * cpuMs) / capacityMs, 0)}%, viewer processes ${round((100 * viewerCpuMs) / capacityMs, 0)}%, everything else ${round(Math.max(0, othersPercent), 0)}% of all cores`);
     }
     log(`${level} viewers: event-loop delay bridge ${delayText(after.loopDelay)}, viewers ${reports.map((report) => delayText(report.loopDelay)).join('; ')}`);
-    results[String(level)] = { p50_ms: round(percentile(samples, 50), 3), p99_ms: round(percentile(samples, 99), 3), cpu_percent: round((100 * cpuMs) / wallMs, 1), dropped_frames: dropped };
+    results[String(level)] = { p50_ms: round(percentileMs(samples, 50), 3), p99_ms: round(percentileMs(samples, 99), 3), cpu_percent: round((100 * cpuMs) / wallMs, 1), dropped_frames: dropped };
     log(`${level} viewers: ${samples.length} frames received, p50 ${results[level].p50_ms} ms, p99 ${results[level].p99_ms} ms, max ${round(samples[samples.length - 1] ?? NaN, 3)} ms, bridge CPU ${results[level].cpu_percent}% of one core, dropped ${dropped}, seq gaps seen by viewers ${gaps}`);
   }
 

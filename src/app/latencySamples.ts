@@ -1,3 +1,5 @@
+import { percentile } from '../math/statistics';
+
 /**
  * A bounded record of latency samples (ms) with percentiles, for the stats and the page
  * benchmark. add() allocates nothing; percentile() sorts a copy (call it rarely).
@@ -29,7 +31,7 @@ export class LatencySamples {
     return out;
   }
 
-  /** Nearest-rank percentile, p in [0, 100]; NaN without samples. */
+  /** Percentile, p in [0, 100] (math/statistics.ts's convention); NaN without samples. */
   percentile(p: number): number {
     return percentileOf(this.toArray(), p);
   }
@@ -41,10 +43,8 @@ export class LatencySamples {
   }
 }
 
-/** Nearest-rank percentile of `samples` (not modified), p in [0, 100]; NaN when empty. */
+/** Percentile of `samples` (not modified), p in [0, 100], by math/statistics.ts's convention; NaN when empty. */
 export function percentileOf(samples: readonly number[], p: number): number {
-  if (samples.length === 0) return Number.NaN;
   const sorted = [...samples].sort((a, b) => a - b);
-  const rank = Math.ceil((Math.min(Math.max(p, 0), 100) / 100) * sorted.length);
-  return sorted[Math.max(0, rank - 1)];
+  return percentile(sorted, Math.min(Math.max(p, 0), 100) / 100) ?? Number.NaN;
 }

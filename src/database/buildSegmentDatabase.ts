@@ -11,6 +11,7 @@ import { MotionImportError } from '../motion/MotionImportError';
 import { decodeRotation, encodeRotation, ROTATION_BYTES } from './rotationCodec';
 import { COVERAGE_GRID, SEGMENTS_PER_BOX } from './segmentsFormat';
 import type { SegmentDatabaseContent } from './SegmentDatabase';
+import { percentile } from '../math/statistics';
 
 /** Foot speed under which a foot counts as planted, m/s (motion-matching.md). */
 export const CONTACT_SPEED = 0.15;
@@ -193,9 +194,8 @@ function motionLimits(rotations: Uint8Array, clipRanges: Int32Array, fps: number
     }
     speeds.sort((x, y) => x - y);
     accelerations.sort((x, y) => x - y);
-    const quantile = (values: number[], p: number) => (values.length ? values[Math.min(values.length - 1, Math.floor(p * values.length))] : 0);
-    limits[bone * 4] = quantile(speeds, 0.999);
-    limits[bone * 4 + 1] = quantile(accelerations, 0.999);
+    limits[bone * 4] = percentile(speeds, 0.999) ?? 0;
+    limits[bone * 4 + 1] = percentile(accelerations, 0.999) ?? 0;
     limits[bone * 4 + 2] = speeds.length ? speeds[speeds.length - 1] : 0;
     limits[bone * 4 + 3] = accelerations.length ? accelerations[accelerations.length - 1] : 0;
   }

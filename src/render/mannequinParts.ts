@@ -1,10 +1,11 @@
-import { BONE_COUNT, BONE_INDEX, BONE_PARENT, type CanonicalBoneName, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
+import { BONE_INDEX, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
+import { REST_JOINT_POSITIONS } from '../skeleton/restPose';
 import { chainWeights, smoothstep, type TubeSpec, type VertexWeights } from './mannequinTube';
 
 /**
  * The default mannequin as data: every body part is a rounded tube (see mannequinTube.ts) laid
  * on the canonical T-pose. Lengths are metres in the canonical rest space (y up, facing +z,
- * left = +x); the joints come from REST_OFFSETS so the mesh always fits the skeleton.
+ * left = +x); the joints are the rest pose's (skeleton/restPose.ts), so the mesh always fits the skeleton.
  *
  * Only the centre line and the LEFT side are described; mannequinMesh.ts mirrors the left parts
  * to the right (x → −x, bones swapped with BONE_MIRROR).
@@ -26,18 +27,10 @@ export interface MannequinPart {
 }
 
 /** Rest world position of every canonical joint, [B×3] metres. */
-const restJoints = new Float64Array(BONE_COUNT * 3);
-for (let bone = 0; bone < BONE_COUNT; bone++) {
-  const parent = BONE_PARENT[bone];
-  for (let axis = 0; axis < 3; axis++) {
-    restJoints[bone * 3 + axis] = parent < 0 ? REST_ROOT_POSITION[axis] : restJoints[parent * 3 + axis] + REST_OFFSETS[bone * 3 + axis];
-  }
-}
-
 /** Rest world position of a canonical joint, metres. */
 export function restJoint(name: CanonicalBoneName): [number, number, number] {
   const i = BONE_INDEX[name] * 3;
-  return [restJoints[i], restJoints[i + 1], restJoints[i + 2]];
+  return [REST_JOINT_POSITIONS[i], REST_JOINT_POSITIONS[i + 1], REST_JOINT_POSITIONS[i + 2]];
 }
 
 const bone = (name: CanonicalBoneName): number => BONE_INDEX[name];

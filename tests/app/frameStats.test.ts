@@ -20,21 +20,23 @@ describe('RollingMean', () => {
 });
 
 describe('LatencySamples', () => {
-  it('must keep the newest samples in order and give nearest-rank percentiles', () => {
+  it('must keep the newest samples in order and give their percentiles', () => {
     const samples = new LatencySamples(4);
     [5, 1, 4, 2, 3].forEach((v) => samples.add(v));
     expect(samples.toArray()).toEqual([1, 4, 2, 3]);
     expect(samples.total).toBe(5);
-    expect(samples.percentile(50)).toBe(2);
+    // Sorted 1, 2, 3, 4: index ⌊0.5 · 4⌋ = 2 (math/statistics.ts: the upper middle of an even count).
+    expect(samples.percentile(50)).toBe(3);
     expect(samples.percentile(100)).toBe(4);
     expect(samples.percentile(0)).toBe(1);
   });
 
   it('must compute percentiles without modifying the input', () => {
     const input = [9, 1, 8, 2, 7, 3, 6, 4, 5, 10];
-    expect(percentileOf(input, 50)).toBe(5);
+    // The value at index ⌊p·n⌋ of the sorted samples (math/statistics.ts).
+    expect(percentileOf(input, 50)).toBe(6);
     expect(percentileOf(input, 99)).toBe(10);
-    expect(percentileOf(input, 90)).toBe(9);
+    expect(percentileOf(input, 80)).toBe(9);
     expect(input[0]).toBe(9);
     expect(percentileOf([], 50)).toBeNaN();
   });
@@ -68,9 +70,9 @@ describe('FrameStats', () => {
     expect(snapshot.mainThreadMs).toBeCloseTo(6.5 / 3, 9);
     // Posed frames and the poses applied on arrival both count as main-thread time.
     expect(snapshot.mainThreadMsTotal).toBe(6.5);
-    expect(snapshot.sensorToPoseP50Ms).toBe(3);
+    expect(snapshot.sensorToPoseP50Ms).toBe(4);
     expect(snapshot.sensorToPoseP99Ms).toBe(4);
-    expect(snapshot.workerRoundTripP50Ms).toBe(2);
+    expect(snapshot.workerRoundTripP50Ms).toBe(3);
     expect(snapshot.workerRoundTripP99Ms).toBe(3);
   });
 

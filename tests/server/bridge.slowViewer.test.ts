@@ -47,7 +47,6 @@ describe('bridge with a slow viewer', () => {
       frame.users = Array.from({ length: 10 }, (_, u) => ({ ...frame.users[0], id: u + 1 }));
       return frame;
     };
-    const heapBefore = process.memoryUsage().heapUsed;
     let emitted = 0;
     let dropsSeenAt = -1;
     // Emit until the slow viewer has been skipped for 200 frames, giving the event loop a turn
@@ -65,9 +64,9 @@ describe('bridge with a slow viewer', () => {
     expect(dropsSeenAt).toBeGreaterThan(0);
     expect(stats.droppedFrames).toBeGreaterThanOrEqual(200);
     expect(stats.framesSent + stats.droppedFrames).toBe(2 * emitted);
+    // What the bridge holds for the slow viewer is its socket's backlog, never a queue of the skipped frames
+    // (a heap bound could not tell: 200 skipped frames are under 2 MiB).
     expect(stats.peakBufferedBytes).toBeLessThanOrEqual(maxBufferedBytes + 2 * frameBytes);
-    // Queued without bound, the skipped frames alone would be 200 × 9 KiB more for the slow viewer.
-    expect(process.memoryUsage().heapUsed - heapBefore).toBeLessThan(64 * 1024 * 1024);
     const seqs = healthy.messages.filter((m) => m.type === 'frame').map((m) => m.seq as number);
     expect(seqs).toEqual([...Array(emitted).keys()]);
     slow.destroy();
