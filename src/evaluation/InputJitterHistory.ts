@@ -1,5 +1,6 @@
 import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { MM_PER_METRE } from '../skeleton/sensorSpace';
+import { jointJerk } from './JitterHistory';
 
 /**
  * The jitter of the sensor's own input (`input_jitter` of ../shared/spec/evaluation.md): as
@@ -42,13 +43,7 @@ export class InputJitterHistory {
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
       this.present[j] = usable[j] === 1 ? Math.min(4, this.present[j] + 1) : 0;
       if (this.present[j] < 4) continue;
-      let squared = 0;
-      for (let c = 0; c < 3; c++) {
-        const k = j * 3 + c;
-        const d = this.ring[f0 + k] - 3 * this.ring[f1 + k] + 3 * this.ring[f2 + k] - this.ring[f3 + k];
-        squared += d * d;
-      }
-      sum += Math.sqrt(squared) * scale;
+      sum += jointJerk(this.ring, f0, f1, f2, f3, j) * scale;
       this.lastCount++;
     }
     return sum;

@@ -36,15 +36,21 @@ export class JitterHistory {
     const f3 = this.head * size;
     const scale = (fps * fps * fps) / MM_PER_METRE;
     let sum = 0;
-    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-      let squared = 0;
-      for (let c = 0; c < 3; c++) {
-        const k = j * 3 + c;
-        const d = this.ring[f0 + k] - 3 * this.ring[f1 + k] + 3 * this.ring[f2 + k] - this.ring[f3 + k];
-        squared += d * d;
-      }
-      sum += Math.sqrt(squared) * scale;
-    }
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) sum += jointJerk(this.ring, f0, f1, f2, f3, j) * scale;
     return sum;
   }
+}
+
+/**
+ * |p(t) − 3p(t−1) + 3p(t−2) − p(t−3)| of joint j, in the positions' units: the four frames start
+ * at offsets f0 (newest) … f3 (oldest) of `ring`, each [15×3].
+ */
+export function jointJerk(ring: Float64Array, f0: number, f1: number, f2: number, f3: number, j: number): number {
+  let squared = 0;
+  for (let c = 0; c < 3; c++) {
+    const k = j * 3 + c;
+    const d = ring[f0 + k] - 3 * ring[f1 + k] + 3 * ring[f2 + k] - ring[f3 + k];
+    squared += d * d;
+  }
+  return Math.sqrt(squared);
 }
