@@ -6,7 +6,7 @@ import type { SensorFrame } from '../sensorFrame';
 import type { CanonicalObservation } from '../toCanonical';
 import { bodyCentre } from './bodyMotion';
 import { jointNoiseSigma } from './depthNoise';
-import { boneLengthCue, EDGE_COUNT, EDGE_JOINTS, EdgeLengths } from './boneLengthCue';
+import { boneLengthCue, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EdgeLengths } from './boneLengthCue';
 import { boneDirections } from './boneDirections';
 import { continuityCue, type ContinuityLimits } from './continuityCue';
 import { buildCoverageDistance, COVERAGE_CELL_ANGLE, coverageCue } from './coverageCue';
@@ -108,6 +108,7 @@ export class ReliabilityEstimator {
   private readonly omegaValid = new Uint8Array(BONE_COUNT);
   private readonly speedFloor = new Float32Array(BONE_COUNT);
   private readonly accelerationFloor = new Float32Array(BONE_COUNT);
+  private readonly limitScale = new Float32Array(BONE_COUNT).fill(1);
   private readonly placement = new Float32Array(SENSOR_JOINT_COUNT);
   private readonly centre = new Float64Array(3);
   private readonly previousCentre = new Float64Array(3);
@@ -122,7 +123,7 @@ export class ReliabilityEstimator {
     this.priors = reliabilityPriors(database);
     this.coverageDistance = buildCoverageDistance(database.coverage, this.options.coverageMinCount);
     const o = this.options;
-    this.continuitySettings = { limits: database.limits, speedMargin: o.speedMargin, accelerationMargin: o.accelerationMargin, speedFloor: this.speedFloor, accelerationFloor: this.accelerationFloor };
+    this.continuitySettings = { limits: database.limits, speedMargin: o.speedMargin, accelerationMargin: o.accelerationMargin, speedFloor: this.speedFloor, accelerationFloor: this.accelerationFloor, limitScale: this.limitScale };
     this.jumpSettings = {
       limits: this.priors.jumpLimits,
       limitFps: database.fps,
@@ -210,6 +211,9 @@ export class ReliabilityEstimator {
       const parent = BONE_PARENT[bone];
       const angle = sigma / this.boneLength(bone) + (parent >= 0 ? sigma / this.boneLength(parent) : 0);
       this.speedFloor[bone] = o.speedNoiseSigmas * angle * perFrame;
+      // The database's limits are for its own bone lengths; a shorter bone of this person and tracker turns faster.
+      const e = BONE_EDGE_ANY[bone];
+      this.limitScale[bone] = e >= 0 ? Math.max(1, (CANONICAL_EDGE_LENGTHS[e] * this.proportions.scale) / this.boneLength(bone)) : 1;
       this.accelerationFloor[bone] = o.accelerationNoiseSigmas * angle * perFrame * perFrame;
     }
     boneDirections(this.local, this.trusted, this.direction);

@@ -29,6 +29,12 @@ export interface ContinuityLimits {
   readonly speedFloor: Float32Array;
   /** [B] acceleration below which a bone never fails, rad/s². */
   readonly accelerationFloor: Float32Array;
+  /**
+   * [B] factor on the database's limits, ≥ 1: a bone whose joints this tracker puts closer
+   * together than the database's (Azure Kinect's neck halfway up the neck) turns faster for the
+   * same motion of its end, by the ratio of the lengths.
+   */
+  readonly limitScale: Float32Array;
 }
 
 export function continuityCue(
@@ -62,10 +68,10 @@ export function continuityCue(
     const wx = cx * scale;
     const wy = cy * scale;
     const wz = cz * scale;
-    outSpeedRatio[bone] = angle / dt / Math.max(settings.speedFloor[bone], settings.speedMargin * settings.limits[bone * 4]);
+    outSpeedRatio[bone] = angle / dt / Math.max(settings.speedFloor[bone], settings.speedMargin * settings.limits[bone * 4] * settings.limitScale[bone]);
     if (omegaValid[bone] === 1) {
       const acceleration = Math.hypot(wx - omega[d], wy - omega[d + 1], wz - omega[d + 2]) / dt;
-      outAccelerationRatio[bone] = acceleration / Math.max(settings.accelerationFloor[bone], settings.accelerationMargin * settings.limits[bone * 4 + 1]);
+      outAccelerationRatio[bone] = acceleration / Math.max(settings.accelerationFloor[bone], settings.accelerationMargin * settings.limits[bone * 4 + 1] * settings.limitScale[bone]);
     }
     omega[d] = wx;
     omega[d + 1] = wy;

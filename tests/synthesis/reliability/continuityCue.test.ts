@@ -7,7 +7,7 @@ describe('continuityCue', () => {
     const limits = new Float32Array(BONE_COUNT * 4);
     limits[7 * 4] = 2; // p99.9 speed of bone 7, rad/s
     limits[7 * 4 + 1] = 20; // p99.9 acceleration, rad/s²
-    const settings = { limits, speedMargin: 3, accelerationMargin: 2, speedFloor: new Float32Array(BONE_COUNT).fill(1), accelerationFloor: new Float32Array(BONE_COUNT).fill(1) };
+    const settings = { limits, speedMargin: 3, accelerationMargin: 2, speedFloor: new Float32Array(BONE_COUNT).fill(1), accelerationFloor: new Float32Array(BONE_COUNT).fill(1), limitScale: new Float32Array(BONE_COUNT).fill(1) };
     const valid = new Uint8Array(BONE_COUNT);
     valid[7] = 1;
     const previous = new Float32Array(BONE_COUNT * 3);
@@ -28,5 +28,23 @@ describe('continuityCue', () => {
       if (step === 3) expect(acceleration[7]).toBeCloseTo((9 - 3) / dt / 40, 3);
     }
     expect(speed[8]).toBe(0);
+  });
+
+  it('must widen the limits of a bone by its limit scale (a tracker that puts its joints closer together)', () => {
+    const limits = new Float32Array(BONE_COUNT * 4);
+    limits[4 * 4] = 2;
+    limits[4 * 4 + 1] = 20;
+    const limitScale = new Float32Array(BONE_COUNT).fill(1);
+    limitScale[4] = 1.5;
+    const settings = { limits, speedMargin: 3, accelerationMargin: 2, speedFloor: new Float32Array(BONE_COUNT), accelerationFloor: new Float32Array(BONE_COUNT), limitScale };
+    const valid = new Uint8Array(BONE_COUNT).fill(1);
+    const previous = new Float32Array(BONE_COUNT * 3);
+    const current = new Float32Array(BONE_COUNT * 3);
+    previous.set([1, 0, 0], 12);
+    current.set([Math.cos(0.9), Math.sin(0.9), 0], 12);
+    const speed = new Float32Array(BONE_COUNT);
+    continuityCue(current, valid, previous, valid, new Float32Array(BONE_COUNT * 3), new Uint8Array(BONE_COUNT), 0.1, settings, speed, new Float32Array(BONE_COUNT));
+    // 9 rad/s against 3 × 2 × 1.5 rad/s.
+    expect(speed[4]).toBeCloseTo(1, 4);
   });
 });
