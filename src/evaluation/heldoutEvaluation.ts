@@ -81,7 +81,7 @@ const run = promisify(execFile);
 /** Hash of the files the database and the recordings depend on. */
 async function inputsHash(paths: HeldOutPaths): Promise<string> {
   const hash = createHash('sha256');
-  const sources = ['src/database', 'src/motion', 'src/simulation', 'src/skeleton', 'src/recording'];
+  const sources = ['src/database', 'src/math', 'src/motion', 'src/simulation', 'src/skeleton', 'src/recording'];
   for (const folder of sources) {
     const names = (await readdir(resolve(paths.repoRoot, folder))).filter((name) => name.endsWith('.ts')).sort();
     for (const name of names) hash.update(name).update(await readFile(resolve(paths.repoRoot, folder, name)));

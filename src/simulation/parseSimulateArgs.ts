@@ -1,4 +1,4 @@
-import { MAX_SEED } from './rng';
+import { MAX_SEED } from '../math/rng';
 import { isScenarioName, SCENARIO_DESCRIPTIONS, SCENARIO_NAMES } from './scenarios';
 import { DEFAULT_SENSOR_PROFILE, isSensorProfileName, SENSOR_PROFILE_NAMES, SENSOR_PROFILES } from './sensorProfiles';
 import type { SimulationOptions } from './simulateRecording';

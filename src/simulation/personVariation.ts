@@ -1,5 +1,5 @@
 import { BONE_COUNT, CANONICAL_BONES, REST_END_SITES, REST_OFFSETS, type CanonicalBoneName } from '../skeleton/canonicalSkeleton';
-import type { Rng } from './rng';
+import type { Rng } from '../math/rng';
 
 /**
  * How a simulated person's size differs from the canonical skeleton, so that the people in

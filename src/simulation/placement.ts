@@ -2,7 +2,7 @@ import { BONE_COUNT, BONE_INDEX } from '../skeleton/canonicalSkeleton';
 import { headingOf, removeHeading, rotateFloorVector } from '../math/heading';
 import type { CanonicalClip } from '../motion/bvhImport';
 import { rootScaleOf, scaledBoneOffsets, scaledEndSites, type PersonVariation } from './personVariation';
-import type { Rng } from './rng';
+import type { Rng } from '../math/rng';
 
 /**
  * Where the simulated person stands relative to the sensor.

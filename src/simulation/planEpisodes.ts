@@ -1,6 +1,6 @@
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { LIMBS, LIMB_JOINTS, type FailureEpisode, type FailureKind, type Limb, type Side } from './failureEpisode';
-import type { Rng } from './rng';
+import type { Rng } from '../math/rng';
 import type { ScenarioName } from './scenarios';
 import type { TruthPoses } from './truthPoses';
 

@@ -1,5 +1,5 @@
 import { SENSOR_JOINTS, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
-import type { Rng } from './rng';
+import type { Rng } from '../math/rng';
 import type { SensorFrameState } from './sensorFrameState';
 import type { SensorProfile } from './sensorProfiles';
 

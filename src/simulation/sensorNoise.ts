@@ -1,6 +1,6 @@
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { SENSOR_ORIENTATION_BONE } from '../skeleton/sensorMapping';
-import type { Rng } from './rng';
+import type { Rng } from '../math/rng';
 
 /**
  * Ordinary depth-sensor jitter: what every Kinect-class skeleton shows even when the tracker

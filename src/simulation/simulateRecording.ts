@@ -9,7 +9,7 @@ import { labelCorruptJoints } from './labelCorruptJoints';
 import { chooseSensorPlacement, placeClip, type SensorPlacement } from './placement';
 import { planEpisodes } from './planEpisodes';
 import { reorientMovedJoints } from './reorientMovedJoints';
-import { createRng, deriveSeed, MAX_SEED } from './rng';
+import { createRng, deriveSeed, MAX_SEED } from '../math/rng';
 import { isScenarioName, SCENARIO_NAMES, type ScenarioName } from './scenarios';
 import { createSensorConfidence } from './sensorConfidence';
 import { createSensorFrameState } from './sensorFrameState';

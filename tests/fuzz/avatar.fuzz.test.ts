@@ -7,7 +7,7 @@ import { AvatarError, type AvatarErrorCode } from '../../src/render/avatarError'
 import { MAX_AVATAR_BYTES } from '../../src/render/avatarFormat';
 import { type Avatar, loadAvatar } from '../../src/render/loadAvatar';
 import { GLTF_LIMITS } from '../../src/render/validateGltf';
-import type { Rng } from '../../src/simulation/rng';
+import type { Rng } from '../../src/math/rng';
 import { REST_ROOT_POSITION } from '../../src/skeleton/canonicalSkeleton';
 import { aPose, buildCodeAvatar, identityPose, setBoneRotation } from '../render/fixtures/codeAvatar';
 import { humanoidGlb, nonHumanoidGlb, packGlb as packGlbBuffer, splitGlb } from '../render/fixtures/humanoidGlb';

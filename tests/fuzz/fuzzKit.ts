@@ -1,7 +1,7 @@
 import { resourceUsage } from 'node:process';
 import { getHeapStatistics, setFlagsFromString } from 'node:v8';
 import { runInNewContext } from 'node:vm';
-import { createRng, deriveSeed, type Rng } from '../../src/simulation/rng';
+import { createRng, deriveSeed, type Rng } from '../../src/math/rng';
 
 /**
  * What the fuzzers share: a seeded stream per case, mutations of bytes and of JSON, the check

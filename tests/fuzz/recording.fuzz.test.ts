@@ -9,7 +9,7 @@ import { readRecordingFile } from '../../src/recording/readRecordingFile';
 import { RecordingError, type RecordingErrorCode } from '../../src/recording/RecordingError';
 import type { RecordedFrame } from '../../src/recording/recordingTypes';
 import { validateFrame } from '../../src/recording/validateRecording';
-import type { Rng } from '../../src/simulation/rng';
+import type { Rng } from '../../src/math/rng';
 import { SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { createReplaySource } from '../../server/sources/ReplaySource';
 import { SourceError, type SourceErrorCode } from '../../server/sources/SkeletonSource';

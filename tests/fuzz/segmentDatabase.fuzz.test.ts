@@ -8,7 +8,7 @@ import { BLOCK_ENTRY_BYTES, BLOCKS, ELEMENT_SIZE, type ElementType, HEADER_BYTES
 import { writeSegmentDatabase } from '../../src/database/writeSegmentDatabase';
 import { ROTATION_BYTES } from '../../src/database/rotationCodec';
 import { parseRecordingText } from '../../src/recording/parseRecordingLine';
-import type { Rng } from '../../src/simulation/rng';
+import type { Rng } from '../../src/math/rng';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 import { SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { createSensorFrame, sensorFrameFromUser, type SensorFrame } from '../../src/synthesis/sensorFrame';

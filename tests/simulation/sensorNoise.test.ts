@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
-import { createRng } from '../../src/simulation/rng';
+import { createRng } from '../../src/math/rng';
 import { createSensorNoise, depthSigmaMm, JOINT_NOISE_FACTOR, lateralSigmaMm, NOISE_MODEL } from '../../src/simulation/sensorNoise';
 import { simulateRecording } from '../../src/simulation/simulateRecording';
 import { reportedJoint, truthPosition } from './recordingAccess';

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createRng, deriveSeed } from '../../src/simulation/rng';
+import { createRng, deriveSeed } from '../../src/math/rng';
 
 describe('rng', () => {
   it('must give the same stream for the same seed and another for another seed', () => {
