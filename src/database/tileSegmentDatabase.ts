@@ -6,7 +6,9 @@ import { ROTATION_BYTES } from './rotationCodec';
 /**
  * A synthetic database of about `targetFrames` frames made of whole copies of `content`
  * (clips, segments and their means repeated, ranges offset; boxes rebuilt), for benchmarks
- * of how cost grows with database size. Allocates the result.
+ * of how cost grows with database size. Every copy of a segment has the same mean, so a k-NN
+ * search over it is about as easy as over `content` itself: a floor for a database of that
+ * size. varySegmentDatabase makes one whose segments all differ. Allocates the result.
  */
 export function tileSegmentDatabase(content: SegmentDatabaseContent, targetFrames: number): SegmentDatabaseContent {
   const frames = content.rootPositions.length / 3;
