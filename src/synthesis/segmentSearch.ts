@@ -15,24 +15,39 @@ import type { SegmentDatabase } from '../database/SegmentDatabase';
  * segments). A box bounds the distance from below (for m in
  * the box, |±q − m|² ≥ the squared distance from ±q to the box, and 1 − q·m = |q − m|²/2), so
  * the search walks the tree nearest box first and skips every box whose bound is no closer than
- * the K-th best found so far; inside a leaf, a segment's sum stops as soon as it exceeds the K-th
- * best. Bones are summed in the order of how much their means vary, so sums exceed the bound
- * early. Similar segments share leaves wherever they are in the file, so the cost grows with how
- * many segments lie near the query rather than with the database's size. The means are decoded
- * once, in tree order; the search allocates nothing.
+ * the K-th best found so far. Bones are summed in the order of how much their means vary, so
+ * sums exceed the bound early. Similar segments share leaves wherever they are in the file, so
+ * the cost grows with how many segments lie near the query rather than with the database's size.
+ *
+ * Why the leaves are large: on a database whose segments all differ (varySegmentDatabase.ts;
+ * 75,331 segments at 1,000,000 frames) a query lies 10–15° per bone from its 10th neighbour, so
+ * boxes bound little. With leaves of 16 a search read 3,100 segments (median) through 1,600
+ * nodes, and the time went to the nodes' bounds and to cache misses on the means rather than to
+ * the distances; splitting along principal directions, or bounding by balls (per bone or over
+ * all bones together) instead of boxes, visited hardly fewer. So leaves hold up to
+ * LEAF_SEGMENTS, and a leaf is scanned a bone at a time over all its segments from means stored
+ * bone-major ([B × segments × 4]: one bone of a leaf is one contiguous run), dropping a segment
+ * once its sum reaches the K-th best; the query is turned into the w ≥ 0 hemisphere of the
+ * means, so a box's bound against −q is worked out only where it can be the smaller one. At 1M
+ * frames a search takes half the time it did (1.3 against 2.5 ms over recorded queries, cache
+ * cold), though it reads 20,900 segments instead of 3,100. None of this changes a result: every
+ * distance is summed over the same bones in the same order as before, and a segment is dropped
+ * only when its distance, or a lower bound of it, is no smaller than the K-th best so far (ties
+ * between equal distances may come out in another order). The means are decoded once, in tree
+ * order; the search allocates nothing.
  */
 /** Most segments in a leaf of the tree. */
-export const LEAF_SEGMENTS = 16;
+export const LEAF_SEGMENTS = 256;
 
 export class SegmentSearch {
   readonly segments: number;
-  /** Decoded means in tree order [segments × B × 4], hemisphere w ≥ 0. */
+  /** Decoded means in tree order, bone-major [B × segments × 4], hemisphere w ≥ 0. */
   private readonly means: Float32Array;
   /** Segment index at each tree position. */
   private readonly order: Int32Array;
   /** Per node: first position, end position (half-open), left child, right child (−1 in leaves). */
   private readonly nodes: Int32Array;
-  /** Per node and bone: min xyzw, max xyzw of the means below it. */
+  /** Per node and bone: centre xyzw, half-width xyzw of the box of the means below it (widened by the float rounding of the centre). */
   private readonly boxes: Float32Array;
   private readonly nodeCount: number;
   private readonly stackNodes: Int32Array;
@@ -40,6 +55,11 @@ export class SegmentSearch {
   private readonly boneList = new Int32Array(BONE_COUNT);
   /** Bones ordered by how much their means vary over the segments, most first: early exit comes sooner. */
   private readonly boneOrder = new Int32Array(BONE_COUNT);
+  /** The query of the current call, each bone in the hemisphere w ≥ 0 [B × 4]. */
+  private readonly query = new Float64Array(BONE_COUNT * 4);
+  /** Partial distances of the segments of the leaf being scanned, and those (by leaf position) still below the bound. */
+  private readonly partial: Float64Array;
+  private readonly open: Int32Array;
 
   constructor(database: SegmentDatabase) {
     const n = (this.segments = database.segments);
@@ -54,10 +74,23 @@ export class SegmentSearch {
     this.boxes = new Float32Array(maxNodes * BONE_COUNT * 8);
     const built = buildTree(decoded, this.order, this.nodes, this.boxes);
     this.nodeCount = built.nodes;
+    toCentreAndHalfWidth(this.boxes, built.nodes);
     this.stackNodes = new Int32Array(built.depth + 2);
     this.stackBounds = new Float64Array(built.depth + 2);
+    let largestLeaf = 1;
+    for (let node = 0; node < built.nodes; node++) {
+      if (this.nodes[node * 4 + 2] < 0) largestLeaf = Math.max(largestLeaf, this.nodes[node * 4 + 1] - this.nodes[node * 4]);
+    }
+    this.partial = new Float64Array(largestLeaf);
+    this.open = new Int32Array(largestLeaf);
     this.means = new Float32Array(n * BONE_COUNT * 4);
-    for (let p = 0; p < n; p++) this.means.set(decoded.subarray(this.order[p] * BONE_COUNT * 4, (this.order[p] + 1) * BONE_COUNT * 4), p * BONE_COUNT * 4);
+    for (let p = 0; p < n; p++) {
+      const from = this.order[p] * BONE_COUNT * 4;
+      for (let b = 0; b < BONE_COUNT; b++) {
+        const to = (b * n + p) * 4;
+        for (let c = 0; c < 4; c++) this.means[to + c] = decoded[from + b * 4 + c];
+      }
+    }
     const spread = new Float64Array(BONE_COUNT);
     for (let b = 0; b < BONE_COUNT; b++) {
       // Mean of 1 − |m · m̄| over the segments, against segment 0's mean as a reference.
@@ -84,7 +117,9 @@ export class SegmentSearch {
   /** Writes segment `segment`'s decoded mean rotations ([B × 4], w ≥ 0) into out at offset. */
   segmentMean(segment: number, out: Float32Array, offset = 0): void {
     const p = this.positionOf(segment);
-    out.set(this.means.subarray(p * BONE_COUNT * 4, (p + 1) * BONE_COUNT * 4), offset);
+    for (let b = 0; b < BONE_COUNT; b++) {
+      for (let c = 0; c < 4; c++) out[offset + b * 4 + c] = this.means[(b * this.segments + p) * 4 + c];
+    }
   }
 
   private positionOf(segment: number): number {
@@ -103,6 +138,12 @@ export class SegmentSearch {
       const b = this.boneOrder[i];
       if (mask[b] && weights[b] > 0) this.boneList[bones++] = b;
     }
+    // q and −q are one rotation and |q · m| does not change with the sign: take each bone's w ≥ 0.
+    const q = this.query;
+    for (let b = 0; b < BONE_COUNT; b++) {
+      const sign = query[b * 4 + 3] < 0 ? -1 : 1;
+      for (let c = 0; c < 4; c++) q[b * 4 + c] = sign * query[b * 4 + c];
+    }
     this.visited = 0;
     if (k <= 0 || this.segments === 0) return 0;
     let found = 0;
@@ -117,8 +158,8 @@ export class SegmentSearch {
       if (left >= 0) {
         const right = this.nodes[node * 4 + 3];
         const worst = found === k ? outDistances[k - 1] : Infinity;
-        const leftBound = this.lowerBound(left, query, weights, bones, worst);
-        const rightBound = this.lowerBound(right, query, weights, bones, worst);
+        const leftBound = this.lowerBound(left, weights, bones, worst);
+        const rightBound = this.lowerBound(right, weights, bones, worst);
         // Farther child below the nearer one, so the nearer is searched first.
         const near = leftBound <= rightBound ? left : right;
         const far = near === left ? right : left;
@@ -134,55 +175,153 @@ export class SegmentSearch {
         }
         continue;
       }
-      const end = this.nodes[node * 4 + 1];
-      visited += end - this.nodes[node * 4];
-      for (let p = this.nodes[node * 4]; p < end; p++) {
-        const limit = found === k ? outDistances[k - 1] : Infinity;
-        let distance = 0;
-        for (let i = 0; i < bones && distance < limit; i++) {
-          const b = this.boneList[i];
-          const m = (p * BONE_COUNT + b) * 4;
-          const q = b * 4;
-          const dot = query[q] * this.means[m] + query[q + 1] * this.means[m + 1] + query[q + 2] * this.means[m + 2] + query[q + 3] * this.means[m + 3];
-          distance += weights[b] * (1 - Math.abs(dot));
-        }
-        if (distance >= limit) continue;
-        // Insertion into the sorted candidate list.
-        let at = found < k ? found++ : k - 1;
-        while (at > 0 && outDistances[at - 1] > distance) {
-          outDistances[at] = outDistances[at - 1];
-          outSegments[at] = outSegments[at - 1];
-          at--;
-        }
-        outDistances[at] = distance;
-        outSegments[at] = this.order[p];
-      }
+      const first = this.nodes[node * 4];
+      const count = this.nodes[node * 4 + 1] - first;
+      visited += count;
+      found = this.scanLeaf(first, count, weights, bones, k, found, outSegments, outDistances);
     }
     this.visited = visited;
     return found;
   }
 
-  /** Lower bound of D over the segments below `node`, stopping once it reaches `limit`. */
-  private lowerBound(node: number, query: Float32Array, weights: Float32Array, bones: number, limit: number): number {
+  /**
+   * Distances of the leaf's segments, a bone at a time over the whole leaf (one bone of a leaf
+   * is contiguous in `means`); a segment's sum stops once it reaches the K-th best as it was
+   * when the leaf began, a bound no smaller than the one in force when the segment is inserted,
+   * so the same segments are kept as with a scan one segment at a time. Returns the new count.
+   */
+  private scanLeaf(first: number, count: number, weights: Float32Array, bones: number, k: number, found: number, outSegments: Int32Array, outDistances: Float64Array): number {
+    const partial = this.partial;
+    const means = this.means;
+    const q = this.query;
+    const n = this.segments;
+    const start = found === k ? outDistances[k - 1] : Infinity;
+    const open = this.open;
+    for (let j = 0; j < count; j++) {
+      partial[j] = 0;
+      open[j] = j;
+    }
+    let opened = count;
+    // A term is below 0 only where rounding puts |q · m| above 1; then a sum can shrink, and
+    // stopping at `start` instead of the bound of the moment could keep a segment the other
+    // scan drops, so such a leaf is scanned again a segment at a time.
+    let shrank = false;
+    for (let i = 0; i < bones && opened > 0; i++) {
+      const b = this.boneList[i];
+      const w = weights[b];
+      const qx = q[b * 4], qy = q[b * 4 + 1], qz = q[b * 4 + 2], qw = q[b * 4 + 3];
+      const base = (b * n + first) * 4;
+      let still = 0;
+      for (let o = 0; o < opened; o++) {
+        const j = open[o];
+        const m = base + j * 4;
+        const term = w * (1 - Math.abs(qx * means[m] + qy * means[m + 1] + qz * means[m + 2] + qw * means[m + 3]));
+        if (term < 0) shrank = true;
+        const distance = partial[j] + term;
+        partial[j] = distance;
+        if (distance < start) open[still++] = j;
+      }
+      opened = still;
+    }
+    if (shrank) return this.scanLeafInOrder(first, count, weights, bones, k, found, outSegments, outDistances);
+    for (let j = 0; j < count; j++) {
+      const distance = partial[j];
+      if (found === k && distance >= outDistances[k - 1]) continue;
+      found = this.insert(distance, this.order[first + j], k, found, outSegments, outDistances);
+    }
+    return found;
+  }
+
+  /** The leaf scanned one segment at a time, each sum stopping at the K-th best of the moment. */
+  private scanLeafInOrder(first: number, count: number, weights: Float32Array, bones: number, k: number, found: number, outSegments: Int32Array, outDistances: Float64Array): number {
+    const means = this.means;
+    const q = this.query;
+    const n = this.segments;
+    for (let p = first; p < first + count; p++) {
+      const limit = found === k ? outDistances[k - 1] : Infinity;
+      let distance = 0;
+      for (let i = 0; i < bones && distance < limit; i++) {
+        const b = this.boneList[i];
+        const m = (b * n + p) * 4;
+        distance += weights[b] * (1 - Math.abs(q[b * 4] * means[m] + q[b * 4 + 1] * means[m + 1] + q[b * 4 + 2] * means[m + 2] + q[b * 4 + 3] * means[m + 3]));
+      }
+      if (distance >= limit) continue;
+      found = this.insert(distance, this.order[p], k, found, outSegments, outDistances);
+    }
+    return found;
+  }
+
+  /** Inserts a candidate into the sorted list (the K-th best drops out when it is full); returns the new count. */
+  private insert(distance: number, segment: number, k: number, found: number, outSegments: Int32Array, outDistances: Float64Array): number {
+    let at = found < k ? found++ : k - 1;
+    while (at > 0 && outDistances[at - 1] > distance) {
+      outDistances[at] = outDistances[at - 1];
+      outSegments[at] = outSegments[at - 1];
+      at--;
+    }
+    outDistances[at] = distance;
+    outSegments[at] = segment;
+    return found;
+  }
+
+  /**
+   * Lower bound of D over the segments below `node`, stopping once it reaches `limit`: per bone,
+   * half the squared distance from q, or from −q, to the box, whichever is smaller. The query is
+   * in w ≥ 0 and so is the box, so −q is at least q_w + min w from it along w alone, and its
+   * distance is summed only when that is less than q's.
+   */
+  private lowerBound(node: number, weights: Float32Array, bones: number, limit: number): number {
     const boxes = this.boxes;
+    const query = this.query;
     let bound = 0;
     for (let i = 0; i < bones && bound < limit; i++) {
       const b = this.boneList[i];
       const o = (node * BONE_COUNT + b) * 8;
+      const qx = query[b * 4], qy = query[b * 4 + 1], qz = query[b * 4 + 2], qw = query[b * 4 + 3];
+      const cx = boxes[o], cy = boxes[o + 1], cz = boxes[o + 2], cw = boxes[o + 3];
+      const hx = boxes[o + 4], hy = boxes[o + 5], hz = boxes[o + 6], hw = boxes[o + 7];
+      // Per component, how far the value lies outside [centre − half, centre + half].
       let plus = 0;
-      let minus = 0;
-      for (let c = 0; c < 4; c++) {
-        const lo = boxes[o + c];
-        const hi = boxes[o + 4 + c];
-        const q = query[b * 4 + c];
-        const dp = q < lo ? lo - q : q > hi ? q - hi : 0;
-        const dm = -q < lo ? lo + q : -q > hi ? -q - hi : 0;
-        plus += dp * dp;
-        minus += dm * dm;
+      let t = Math.abs(qx - cx) - hx;
+      if (t > 0) plus += t * t;
+      t = Math.abs(qy - cy) - hy;
+      if (t > 0) plus += t * t;
+      t = Math.abs(qz - cz) - hz;
+      if (t > 0) plus += t * t;
+      t = Math.abs(qw - cw) - hw;
+      if (t > 0) plus += t * t;
+      t = Math.abs(qw + cw) - hw;
+      const minusW = t > 0 ? t * t : 0;
+      if (minusW < plus) {
+        let minus = minusW;
+        t = Math.abs(qx + cx) - hx;
+        if (t > 0) minus += t * t;
+        t = Math.abs(qy + cy) - hy;
+        if (t > 0) minus += t * t;
+        t = Math.abs(qz + cz) - hz;
+        if (t > 0) minus += t * t;
+        if (minus < plus) plus = minus;
       }
-      bound += (weights[b] * Math.min(plus, minus)) / 2;
+      bound += (weights[b] * plus) / 2;
     }
     return bound;
+  }
+}
+
+/**
+ * Turns boxes of [min xyzw, max xyzw] per node and bone into [centre xyzw, half-width xyzw],
+ * in place. The half-width is widened past the float rounding of the centre, so the box only
+ * grows and its bound stays a lower bound.
+ */
+function toCentreAndHalfWidth(boxes: Float32Array, nodes: number): void {
+  for (let i = 0; i < nodes * BONE_COUNT; i++) {
+    for (let c = 0; c < 4; c++) {
+      const lo = boxes[i * 8 + c];
+      const hi = boxes[i * 8 + 4 + c];
+      const centre = Math.fround((lo + hi) / 2);
+      boxes[i * 8 + c] = centre;
+      boxes[i * 8 + 4 + c] = Math.max(hi - centre, centre - lo) * (1 + 1e-6) + 1e-7;
+    }
   }
 }
 

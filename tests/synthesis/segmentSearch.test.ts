@@ -1,11 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
-import { SegmentSearch } from '../../src/synthesis/segmentSearch';
+import { LEAF_SEGMENTS, SegmentSearch } from '../../src/synthesis/segmentSearch';
 import { smallDatabase } from './synthesisTestKit';
+import { randomUnitQuaternion, seededRandom } from '../math/quaternionHelpers';
 import { smallContent } from '../database/smallDatabase';
 import { tileSegmentDatabase } from '../../src/database/tileSegmentDatabase';
 import { writeSegmentDatabase } from '../../src/database/writeSegmentDatabase';
 import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
+import { varySegmentDatabase } from '../../src/database/varySegmentDatabase';
 
 function rotationDistance(query: Float32Array, means: Float32Array, segment: number, mask: Uint8Array, weights: Float32Array): number {
   let sum = 0;
@@ -44,13 +46,25 @@ function randomQuery(search: SegmentSearch, seed: number): Float32Array {
   return query;
 }
 
+/** A random rotation per bone, with random signs: a pose near no stored segment. */
+function randomRotations(random: () => number): Float32Array {
+  const query = new Float32Array(BONE_COUNT * 4);
+  for (let b = 0; b < BONE_COUNT; b++) query.set(randomUnitQuaternion(random), b * 4);
+  return query;
+}
+
 describe('SegmentSearch', () => {
   const database = smallDatabase();
   const search = new SegmentSearch(database);
   const means = meansOf(search);
 
-  it('must have more than one bounding box to skip in the test database', () => {
-    expect(database.segments).toBeGreaterThan(16);
+  // Segments all different (varied copies of the small clips), many leaves deep.
+  const varied = new SegmentSearch(readSegmentDatabase(writeSegmentDatabase(varySegmentDatabase(smallContent(), 30_000, 4).content)));
+  const variedMeans = meansOf(varied);
+
+  it('must have many leaves to skip in the varied test database', () => {
+    expect(varied.segments).toBeGreaterThan(8 * LEAF_SEGMENTS);
+    expect(varied.treeNodes).toBeGreaterThan(15);
   });
 
   it('must return the truly nearest segments, nearest first, for random queries, masks and K', () => {
@@ -87,6 +101,62 @@ describe('SegmentSearch', () => {
     }
   });
 
+  it('must return exactly the brute-force nearest segments of a database whose segments all differ', () => {
+    const random = seededRandom(21);
+    let fewest = Infinity;
+    for (let trial = 0; trial < 60; trial++) {
+      // Queries near a stored mean, and (every third) a random pose far from all of them.
+      const query = trial % 3 === 2 ? randomRotations(random) : randomQuery(varied, 1000 + trial);
+      const mask = Uint8Array.from({ length: BONE_COUNT }, (_, b) => (trial % 4 === 0 || random() < 0.7 ? 1 : 0));
+      const weights = Float32Array.from({ length: BONE_COUNT }, () => (trial % 2 === 0 ? 1 : 0.25 + random()));
+      const k = 1 + (trial % 12);
+      const segments = new Int32Array(k);
+      const distances = new Float64Array(k);
+      const found = varied.nearest(query, mask, weights, k, segments, distances);
+      fewest = Math.min(fewest, varied.visited);
+      const brute = Array.from({ length: varied.segments }, (_, s) => ({ s, d: rotationDistance(query, variedMeans, s, mask, weights) })).sort((a, b) => a.d - b.d || a.s - b.s);
+      expect(found).toBe(k);
+      for (let i = 0; i < k; i++) {
+        expect(distances[i]).toBeCloseTo(brute[i].d, 9);
+        expect(rotationDistance(query, variedMeans, segments[i], mask, weights)).toBeCloseTo(distances[i], 9);
+        if (i > 0) expect(distances[i]).toBeGreaterThanOrEqual(distances[i - 1]);
+      }
+      // The same segments as brute force wherever the distances are not tied.
+      const gap = (i: number) => Math.min(i > 0 ? brute[i].d - brute[i - 1].d : Infinity, i + 1 < brute.length ? brute[i + 1].d - brute[i].d : Infinity);
+      for (let i = 0; i < k; i++) if (gap(i) > 1e-9) expect(segments[i]).toBe(brute[i].s);
+    }
+    // The tree was used: some searches skipped whole leaves.
+    expect(fewest).toBeLessThan(varied.segments / 2);
+  });
+
+  it('must find a segment first when the query is its own mean, where rounding puts |q · m| just above 1', () => {
+    const mask = new Uint8Array(BONE_COUNT).fill(1);
+    const weights = new Float32Array(BONE_COUNT).fill(1);
+    const query = new Float32Array(BONE_COUNT * 4);
+    for (let trial = 0; trial < 20; trial++) {
+      const segment = (trial * 131) % varied.segments;
+      varied.segmentMean(segment, query);
+      const segments = new Int32Array(4);
+      const distances = new Float64Array(4);
+      varied.nearest(query, mask, weights, 4, segments, distances);
+      const brute = Array.from({ length: varied.segments }, (_, s) => rotationDistance(query, variedMeans, s, mask, weights)).sort((a, b) => a - b);
+      expect(segments[0]).toBe(segment);
+      for (let i = 0; i < 4; i++) expect(distances[i]).toBeCloseTo(brute[i], 9);
+    }
+  });
+
+  it('must find every segment when K exceeds a varied database, nearest first', () => {
+    const k = 64;
+    const small = new SegmentSearch(readSegmentDatabase(writeSegmentDatabase(varySegmentDatabase(smallContent(), 600, 9).content)));
+    expect(small.segments).toBeLessThan(k);
+    const segments = new Int32Array(k);
+    const distances = new Float64Array(k);
+    const found = small.nearest(randomQuery(small, 5), new Uint8Array(BONE_COUNT).fill(1), new Float32Array(BONE_COUNT).fill(1), k, segments, distances);
+    expect(found).toBe(small.segments);
+    expect(new Set(segments.subarray(0, found)).size).toBe(found);
+    for (let i = 1; i < found; i++) expect(distances[i]).toBeGreaterThanOrEqual(distances[i - 1]);
+  });
+
   it('must visit a small part of a database of many copies, whose copies share leaves', () => {
     const copies = new SegmentSearch(readSegmentDatabase(writeSegmentDatabase(tileSegmentDatabase(smallContent(), 30 * 2000))));
     expect(copies.segments).toBeGreaterThan(50 * database.segments);
@@ -97,7 +167,8 @@ describe('SegmentSearch', () => {
       copies.nearest(randomQuery(copies, 900 + trial), mask, weights, 5, new Int32Array(5), new Float64Array(5));
       visited += copies.visited;
     }
-    expect(visited / 20).toBeLessThan(copies.segments / 10);
+    // A visit reads whole leaves (up to LEAF_SEGMENTS segments): a few of them, not the database.
+    expect(visited / 20).toBeLessThan(copies.segments / 5);
   });
 
   it('must return every segment, once, when K exceeds the database, and cope with identical means', () => {
