@@ -1,10 +1,27 @@
 /**
  * npm run bench [-- --json] [--seconds S] [--database FILE]
  * Per-frame time of reliability + synthesis (the worker's per-frame work, SynthesisPipeline)
- * over a long simulated recording (the mixed-failure scenario on clips held out of nothing —
- * timing does not depend on it), for the shipped database and for tiled synthetic databases of
- * about 10×, 100× its size and 1,000,000 frames. Prints one JSON object with --json:
- *   {"databases": [{"frames": n, "median_ms": a, "p99_ms": b}, ...]} (shipped first). Logs go to stderr.
+ * over a long simulated recording (the mixed-failure scenario on three clips, looped; timing
+ * does not depend on which), for three kinds of database:
+ *   shipped  public/segments.bin (or --database FILE);
+ *   copies   whole copies of it (tileSegmentDatabase) to about 10×, 100× its size and
+ *            1,000,000 frames. Every copy of a segment has the same mean, so the k-d tree puts
+ *            them in one leaf and a search is hardly harder than on the shipped database: this
+ *            is a floor, not what a real database of that size costs;
+ *   varied   about 200,000 and 1,000,000 frames in which no two segments are the same
+ *            (varySegmentDatabase: each copy of a clip mirrored or not, time-warped 0.8–1.25×,
+ *            turned, small rotation offsets per bone, then built as build:segments builds,
+ *            reliability priors stored), so the search has the work a real database gives it.
+ * Each database is timed over --seconds seconds of frames (default 120: 3,600 frames, run as
+ * fast as they go) after a warm-up pass over the recording. The frames that choose a new segment
+ * (k-NN search, then the connection cost; about one in five) make the p99; `select_*` are over
+ * those frames alone. `growth` fits ms = a · (frames / 1e6)^b by least squares on log ms against
+ * log frames over the shipped and the varied databases: b is how the cost grows with the
+ * database (1 linear, 0 flat). With --json, one JSON object on stdout:
+ *   {"databases": [{"kind", "frames", "segments", "median_ms", "p99_ms", "select_median_ms",
+ *    "select_p99_ms", "selections"}, ...], "growth": {"median_ms": {"a", "b"}, "p99_ms": {...},
+ *    "select_median_ms": {...}}}
+ * (shipped first). Logs go to stderr. Building the varied databases takes about 2 minutes.
  */
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -12,13 +29,29 @@ import { parseArgs } from 'node:util';
 import { readSegmentDatabase } from '../src/database/readSegmentDatabase';
 import { writeSegmentDatabase } from '../src/database/writeSegmentDatabase';
 import { tileSegmentDatabase } from '../src/database/tileSegmentDatabase';
+import { varySegmentDatabase } from '../src/database/varySegmentDatabase';
 import type { SegmentDatabase, SegmentDatabaseContent } from '../src/database/SegmentDatabase';
 import { importBvh } from '../src/motion/bvhImport';
 import { simulateRecording } from '../src/simulation/simulateRecording';
+import { computeReliabilityPriors } from '../src/synthesis/reliability/reliabilityPriors';
 import { SynthesisPipeline } from '../src/synthesis/SynthesisPipeline';
+import { Synthesizer } from '../src/synthesis/Synthesizer';
 import { createSensorFrame, sensorFrameFromUser } from '../src/synthesis/sensorFrame';
 import type { RecordedFrame } from '../src/recording/recordingTypes';
 import { DEFAULT_BVH_FOLDER, DEFAULT_DATABASE } from './repoPaths';
+
+type Kind = 'shipped' | 'copies' | 'varied';
+
+interface Measurement {
+  kind: Kind;
+  frames: number;
+  segments: number;
+  median_ms: number;
+  p99_ms: number;
+  select_median_ms: number;
+  select_p99_ms: number;
+  selections: number;
+}
 
 const { values } = parseArgs({ options: { json: { type: 'boolean' }, seconds: { type: 'string' }, database: { type: 'string' } } });
 const log = (message: string) => process.stderr.write(`bench: ${message}\n`);
@@ -27,6 +60,9 @@ if (!(seconds > 0)) {
   process.stderr.write(`bench: --seconds ${values.seconds}: expected a positive number\n`);
   process.exit(2);
 }
+const VARIED_FRAMES = [200_000, 1_000_000];
+/** Seed of the varied databases: the same bytes every run. */
+const VARIED_SEED = 1;
 
 function recordingFrames(): RecordedFrame[] {
   const frames: RecordedFrame[] = [];
@@ -41,15 +77,32 @@ function contentOf(database: SegmentDatabase): SegmentDatabaseContent {
   return { meta: database.meta, rotations: database.rotations, rootPositions: database.rootPositions, contacts: database.contacts, clipRanges: database.clipRanges, segmentRanges: database.segmentRanges, segmentMeans: database.segmentMeans, segmentBoxes: database.segmentBoxes, limits: database.limits, coverage: database.coverage };
 }
 
-function measure(database: SegmentDatabase, recording: RecordedFrame[]): { frames: number; median_ms: number; p99_ms: number } {
+/** A varied database as build:segments would ship it: with its reliability priors, written and read back. */
+function variedDatabase(shipped: SegmentDatabase, frames: number): SegmentDatabase {
+  const started = performance.now();
+  const { content } = varySegmentDatabase(contentOf(shipped), frames, VARIED_SEED);
+  const priors = computeReliabilityPriors(readSegmentDatabase(writeSegmentDatabase(content)));
+  const database = readSegmentDatabase(writeSegmentDatabase({ ...content, meanLocal: priors.meanLocal, jumpLimits: priors.jumpLimits }));
+  log(`built the varied database of ${frames} frames in ${((performance.now() - started) / 1000).toFixed(1)} s`);
+  return database;
+}
+
+function quantile(sorted: Float64Array, p: number): number {
+  return sorted.length === 0 ? 0 : sorted[Math.min(sorted.length - 1, Math.floor(sorted.length * p))];
+}
+
+function measure(kind: Kind, database: SegmentDatabase, recording: RecordedFrame[]): Measurement {
   const pipeline = new SynthesisPipeline(database);
+  const synthesizer = pipeline.filler as Synthesizer;
   const frame = createSensorFrame();
   const total = Math.round(seconds * 30);
   const times = new Float64Array(total);
-  // Warm-up: one pass over a few seconds, so the JIT has compiled the hot path.
-  for (let i = 0; i < 300; i++) {
-    sensorFrameFromUser(recording[i % recording.length].users[0] ?? null, frame);
-    pipeline.processFrame(frame, recording[i % recording.length].t);
+  const selected = new Uint8Array(total);
+  // Warm-up: one pass over the whole recording, so the JIT has compiled the hot path, the segment
+  // choice included (a few seconds of frames left the first database's p99 several times too high).
+  for (let i = 0; i < recording.length; i++) {
+    sensorFrameFromUser(recording[i].users[0] ?? null, frame);
+    pipeline.processFrame(frame, recording[i].t);
   }
   pipeline.reset();
   let t = 0;
@@ -57,25 +110,67 @@ function measure(database: SegmentDatabase, recording: RecordedFrame[]): { frame
     const recorded = recording[i % recording.length];
     sensorFrameFromUser(recorded.users[0] ?? null, frame);
     t += 1000 / 30;
+    const selections = synthesizer.selections;
     const started = performance.now();
     pipeline.processFrame(frame, t);
     times[i] = performance.now() - started;
+    selected[i] = synthesizer.selections !== selections ? 1 : 0;
   }
+  const selectionTimes = Float64Array.from(times.filter((_, i) => selected[i] === 1)).sort();
   times.sort();
   const round = (x: number) => Number(x.toFixed(4));
-  return { frames: database.frames, median_ms: round(times[Math.floor(total / 2)]), p99_ms: round(times[Math.min(total - 1, Math.floor(total * 0.99))]) };
+  return {
+    kind,
+    frames: database.frames,
+    segments: database.segments,
+    median_ms: round(quantile(times, 0.5)),
+    p99_ms: round(quantile(times, 0.99)),
+    select_median_ms: round(quantile(selectionTimes, 0.5)),
+    select_p99_ms: round(quantile(selectionTimes, 0.99)),
+    selections: selectionTimes.length,
+  };
+}
+
+/** Least-squares fit of log y = log a + b · log(frames / 1e6). */
+function powerLaw(points: readonly { frames: number; y: number }[]): { a: number; b: number } {
+  const xs = points.map((p) => Math.log(p.frames / 1e6));
+  const ys = points.map((p) => Math.log(p.y));
+  const mx = xs.reduce((s, x) => s + x, 0) / xs.length;
+  const my = ys.reduce((s, y) => s + y, 0) / ys.length;
+  let sxy = 0;
+  let sxx = 0;
+  xs.forEach((x, i) => {
+    sxy += (x - mx) * (ys[i] - my);
+    sxx += (x - mx) * (x - mx);
+  });
+  const b = sxx > 0 ? sxy / sxx : 0;
+  return { a: Number(Math.exp(my - b * mx).toFixed(4)), b: Number(b.toFixed(3)) };
 }
 
 const shipped = readSegmentDatabase(new Uint8Array(readFileSync(resolve(values.database ?? DEFAULT_DATABASE))));
 log(`simulating the recording (${seconds} s of frames, looping)`);
 const recording = recordingFrames();
-const results = [];
-for (const target of [0, shipped.frames * 10, shipped.frames * 100, 1_000_000]) {
-  const database = target === 0 ? shipped : readSegmentDatabase(writeSegmentDatabase(tileSegmentDatabase(contentOf(shipped), target)));
-  log(`database of ${database.frames} frames, ${database.segments} segments`);
-  results.push(measure(database, recording));
+const plan: { kind: Kind; make: () => SegmentDatabase }[] = [
+  { kind: 'shipped', make: () => shipped },
+  ...[shipped.frames * 10, shipped.frames * 100, 1_000_000].map((target) => ({ kind: 'copies' as const, make: () => readSegmentDatabase(writeSegmentDatabase(tileSegmentDatabase(contentOf(shipped), target))) })),
+  ...VARIED_FRAMES.map((target) => ({ kind: 'varied' as const, make: () => variedDatabase(shipped, target) })),
+];
+const results: Measurement[] = [];
+for (const { kind, make } of plan) {
+  const database = make();
+  log(`${kind} database of ${database.frames} frames, ${database.segments} segments`);
+  results.push(measure(kind, database, recording));
   log(JSON.stringify(results[results.length - 1]));
 }
-const output = { databases: results };
+const fitted = results.filter((r) => r.kind !== 'copies');
+const growth = {
+  median_ms: powerLaw(fitted.map((r) => ({ frames: r.frames, y: r.median_ms }))),
+  p99_ms: powerLaw(fitted.map((r) => ({ frames: r.frames, y: r.p99_ms }))),
+  select_median_ms: powerLaw(fitted.map((r) => ({ frames: r.frames, y: r.select_median_ms }))),
+};
+const output = { databases: results, growth };
 if (values.json) process.stdout.write(JSON.stringify(output) + '\n');
-else for (const r of results) process.stdout.write(`${String(r.frames).padStart(9)} frames: median ${r.median_ms} ms, p99 ${r.p99_ms} ms per frame\n`);
+else {
+  for (const r of results) process.stdout.write(`${r.kind.padEnd(8)}${String(r.frames).padStart(9)} frames: median ${r.median_ms} ms, p99 ${r.p99_ms} ms per frame; frames that choose a segment: median ${r.select_median_ms}, p99 ${r.select_p99_ms} ms\n`);
+  for (const [name, fit] of Object.entries(growth)) process.stdout.write(`growth of ${name}: ${fit.a} · (frames / 1e6)^${fit.b}\n`);
+}
