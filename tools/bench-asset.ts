@@ -40,6 +40,7 @@ import { computeReliabilityPriors } from '../src/synthesis/reliability/reliabili
 import { SynthesisPipeline } from '../src/synthesis/SynthesisPipeline';
 import { createSensorFrame, sensorFrameFromUser } from '../src/synthesis/sensorFrame';
 import { DEFAULT_BVH_FOLDER, DEFAULT_DATABASE } from './repoPaths';
+import { percentile } from '../src/math/statistics';
 
 /** Size budget, bytes per stored frame (all blocks together). */
 const BYTES_PER_FRAME_BUDGET = 150;
@@ -102,7 +103,7 @@ function medianLoad(file: string, firstFrame: string, runs: number, label: strin
     if (child.status !== 0) fail(`${label}: the load run failed (exit ${child.status}): ${child.stderr.trim()}`);
     all.push(JSON.parse(child.stdout.trim().split('\n').pop()!) as LoadTimes);
   }
-  const median = (key: keyof LoadTimes) => all.map((t) => t[key]).sort((a, b) => a - b)[Math.floor(all.length / 2)];
+  const median = (key: keyof LoadTimes) => percentile(all.map((t) => t[key]).sort((a, b) => a - b), 0.5) ?? Number.NaN;
   const times: LoadTimes = { read_ms: median('read_ms'), pipeline_ms: median('pipeline_ms'), first_frame_ms: median('first_frame_ms'), total_ms: median('total_ms') };
   const totals = all.map((t) => t.total_ms.toFixed(1)).join(', ');
   log(`${label}: load ${times.total_ms.toFixed(1)} ms (median of ${runs} fresh processes: ${totals}); read ${times.read_ms.toFixed(1)}, pipeline ${times.pipeline_ms.toFixed(1)}, first frame ${times.first_frame_ms.toFixed(1)} ms`);

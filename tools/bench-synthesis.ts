@@ -39,6 +39,7 @@ import { Synthesizer } from '../src/synthesis/Synthesizer';
 import { createSensorFrame, sensorFrameFromUser } from '../src/synthesis/sensorFrame';
 import type { RecordedFrame } from '../src/recording/recordingTypes';
 import { DEFAULT_BVH_FOLDER, DEFAULT_DATABASE } from './repoPaths';
+import { percentile } from '../src/math/statistics';
 
 type Kind = 'shipped' | 'copies' | 'varied';
 
@@ -88,7 +89,7 @@ function variedDatabase(shipped: SegmentDatabase, frames: number): SegmentDataba
 }
 
 function quantile(sorted: Float64Array, p: number): number {
-  return sorted.length === 0 ? 0 : sorted[Math.min(sorted.length - 1, Math.floor(sorted.length * p))];
+  return percentile(sorted, p) ?? 0;
 }
 
 function measure(kind: Kind, database: SegmentDatabase, recording: RecordedFrame[]): Measurement {
