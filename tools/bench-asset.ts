@@ -118,7 +118,7 @@ function firstFrameUser(): RecordedUser | null {
 }
 
 function contentOf(database: SegmentDatabase): SegmentDatabaseContent {
-  return { meta: database.meta, rotations: database.rotations, rootPositions: database.rootPositions, contacts: database.contacts, clipRanges: database.clipRanges, segmentRanges: database.segmentRanges, segmentMeans: database.segmentMeans, segmentBoxes: database.segmentBoxes, limits: database.limits, coverage: database.coverage };
+  return { meta: database.meta, rotations: database.rotations, rootPositions: database.rootPositions, contacts: database.contacts, clipRanges: database.clipRanges, segmentRanges: database.segmentRanges, segmentMeans: database.segmentMeans, limits: database.limits, coverage: database.coverage };
 }
 
 const { values } = parseArgs({

@@ -75,7 +75,7 @@ function recordingFrames(): RecordedFrame[] {
 }
 
 function contentOf(database: SegmentDatabase): SegmentDatabaseContent {
-  return { meta: database.meta, rotations: database.rotations, rootPositions: database.rootPositions, contacts: database.contacts, clipRanges: database.clipRanges, segmentRanges: database.segmentRanges, segmentMeans: database.segmentMeans, segmentBoxes: database.segmentBoxes, limits: database.limits, coverage: database.coverage };
+  return { meta: database.meta, rotations: database.rotations, rootPositions: database.rootPositions, contacts: database.contacts, clipRanges: database.clipRanges, segmentRanges: database.segmentRanges, segmentMeans: database.segmentMeans, limits: database.limits, coverage: database.coverage };
 }
 
 /** A varied database as build:segments would ship it: with its reliability priors, written and read back. */

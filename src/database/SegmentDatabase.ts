@@ -11,7 +11,6 @@ import type { SegmentDatabaseMeta } from './segmentsFormat';
  *   clipRanges     Int32Array  [clips × 2]       half-open frame range of each clip
  *   segmentRanges  Int32Array  [segments × 3]    start, stop (half-open, inside one clip), clip index
  *   segmentMeans   Uint8Array  [segments × B × 5] time-averaged body-space rotation of each bone (heading removed), packed
- *   segmentBoxes   Float32Array [boxes × B × 8]  per box of SEGMENTS_PER_BOX consecutive segments: min xyzw, max xyzw of the means (w ≥ 0 hemisphere)
  *   limits         Float32Array [B × 4]          p99.9 angular speed (rad/s), p99.9 angular acceleration (rad/s²), max speed, max acceleration of the local rotation
  *   coverage       Uint8Array  [B × 256]         16×16 octahedral grid of each bone's direction in its parent's frame: frames seen, saturating at 255
  *   meanLocal      Float32Array [B × 4]         optional, with jumpLimits: the reliability priors (reliabilityPriors.ts) stored by
@@ -25,7 +24,6 @@ export interface SegmentDatabaseContent {
   clipRanges: Int32Array;
   segmentRanges: Int32Array;
   segmentMeans: Uint8Array;
-  segmentBoxes: Float32Array;
   limits: Float32Array;
   coverage: Uint8Array;
   meanLocal?: Float32Array;

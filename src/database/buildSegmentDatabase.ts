@@ -9,7 +9,7 @@ import { bodyCentredPositions } from '../motion/bodyCentredPositions';
 import { segmentClip, type SegmentationThresholds } from '../motion/segmentation';
 import { MotionImportError } from '../motion/MotionImportError';
 import { decodeRotation, encodeRotation, ROTATION_BYTES } from './rotationCodec';
-import { COVERAGE_GRID, SEGMENTS_PER_BOX } from './segmentsFormat';
+import { COVERAGE_GRID } from './segmentsFormat';
 import type { SegmentDatabaseContent } from './SegmentDatabase';
 import { percentile } from '../math/statistics';
 
@@ -69,7 +69,6 @@ export function buildSegmentDatabase(clips: CanonicalClip[], thresholds: Segment
     clipRanges,
     segmentRanges,
     segmentMeans,
-    segmentBoxes: segmentBoxes(segmentMeans, segmentCount),
     limits: motionLimits(rotations, clipRanges, fps),
     coverage: directionCoverage(rotations, frames),
   };
@@ -137,31 +136,6 @@ function fillContacts(clip: CanonicalClip, base: number, contacts: Uint8Array): 
       if (votes * 2 > count) contacts[base + f] |= foot.bit;
     }
   }
-}
-
-/** Boxes over SEGMENTS_PER_BOX consecutive segments of the (decoded, w ≥ 0) mean rotations. */
-export function segmentBoxes(segmentMeans: Uint8Array, segmentCount: number): Float32Array {
-  const boxes = Math.ceil(segmentCount / SEGMENTS_PER_BOX);
-  const out = new Float32Array(boxes * BONE_COUNT * 8);
-  const q = new Float32Array(4);
-  for (let box = 0; box < boxes; box++) {
-    for (let b = 0; b < BONE_COUNT; b++) {
-      const o = (box * BONE_COUNT + b) * 8;
-      for (let c = 0; c < 4; c++) {
-        out[o + c] = Infinity;
-        out[o + 4 + c] = -Infinity;
-      }
-      for (let s = box * SEGMENTS_PER_BOX; s < Math.min(segmentCount, (box + 1) * SEGMENTS_PER_BOX); s++) {
-        decodeRotation(segmentMeans, (s * BONE_COUNT + b) * ROTATION_BYTES, q, 0);
-        const sign = q[3] < 0 ? -1 : 1;
-        for (let c = 0; c < 4; c++) {
-          out[o + c] = Math.min(out[o + c], sign * q[c]);
-          out[o + 4 + c] = Math.max(out[o + 4 + c], sign * q[c]);
-        }
-      }
-    }
-  }
-  return out;
 }
 
 /** Per bone: p99.9 and maximum angular speed and acceleration of the local rotation, within clips. */

@@ -14,7 +14,6 @@ import {
   HEADER_BYTES,
   SEGMENTS_MAGIC,
   SEGMENTS_VERSION,
-  SEGMENTS_PER_BOX,
   type SegmentDatabaseMeta,
 } from './segmentsFormat';
 
@@ -109,7 +108,6 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
     if (rows[name] !== frames) throw new SegmentDatabaseError('BAD_BLOCK', `block ${BLOCKS[name].tag} has ${rows[name]} rows, expected one per frame (${frames})`);
   }
   if (rows.segmentMeans !== segments) throw new SegmentDatabaseError('BAD_BLOCK', `block SEGM has ${rows.segmentMeans} rows, expected one per segment (${segments})`);
-  if (rows.segmentBoxes !== Math.ceil(segments / SEGMENTS_PER_BOX)) throw new SegmentDatabaseError('BAD_BLOCK', `block SBOX has ${rows.segmentBoxes} rows, expected ${Math.ceil(segments / SEGMENTS_PER_BOX)}`);
   if (rows.limits !== BONE_COUNT || rows.coverage !== BONE_COUNT) throw new SegmentDatabaseError('BAD_BLOCK', `blocks LIMT and DIRC need one row per bone (${BONE_COUNT})`);
   // JSON.parse accepts "null", numbers and arrays too: check for an object before reading fields.
   // JSON reads 1e400 as Infinity, so "a number" is not enough for fps.
@@ -145,7 +143,6 @@ export function readSegmentDatabase(input: ArrayBuffer | Uint8Array): SegmentDat
     clipRanges,
     segmentRanges,
     segmentMeans: views.segmentMeans as Uint8Array,
-    segmentBoxes: views.segmentBoxes as Float32Array,
     limits: views.limits as Float32Array,
     coverage: views.coverage as Uint8Array,
     ...(views.meanLocal === undefined ? {} : { meanLocal: views.meanLocal as Float32Array, jumpLimits: views.jumpLimits as Float32Array }),

@@ -12,12 +12,11 @@ import { ROTATION_BYTES } from './rotationCodec';
  *   blocks: raw rows × cols elements, each block starting on an 8-byte boundary (zero padding between).
  */
 export const SEGMENTS_MAGIC = 'HOTENSEG';
-export const SEGMENTS_VERSION = 1;
+/** 2: the SBOX block (boxes over consecutive segments, which the search stopped reading) is gone. */
+export const SEGMENTS_VERSION = 2;
 export const HEADER_BYTES = 24;
 export const BLOCK_ENTRY_BYTES = 24;
 export const BLOCK_ALIGNMENT = 8;
-/** Segments per bounding box in the SBOX block. */
-export const SEGMENTS_PER_BOX = 16;
 /** Side of the octahedral direction-coverage grid per bone (DIRC block). */
 export const COVERAGE_GRID = 16;
 
@@ -47,7 +46,6 @@ export const BLOCKS = {
   clipRanges: { tag: 'CLIP', type: ELEMENT_I32, cols: 2, what: 'clips × [start, stop) frame range' },
   segmentRanges: { tag: 'SEGR', type: ELEMENT_I32, cols: 3, what: 'segments × [start, stop) frame range, clip index' },
   segmentMeans: { tag: 'SEGM', type: ELEMENT_U8, cols: BONE_COUNT * ROTATION_BYTES, what: 'segments × bones time-averaged body-space rotation, packed' },
-  segmentBoxes: { tag: 'SBOX', type: ELEMENT_F32, cols: BONE_COUNT * 8, what: 'boxes of 16 segments × bones [min x,y,z,w, max x,y,z,w] of the means (w ≥ 0)' },
   limits: { tag: 'LIMT', type: ELEMENT_F32, cols: 4, what: 'bones × [p99.9 angular speed rad/s, p99.9 angular acceleration rad/s², max speed, max acceleration]' },
   coverage: { tag: 'DIRC', type: ELEMENT_U8, cols: COVERAGE_GRID * COVERAGE_GRID, what: 'bones × octahedral grid of the bone direction in its parent frame: frames seen (saturating at 255)' },
   meta: { tag: 'META', type: ELEMENT_U8, cols: 1, what: 'UTF-8 JSON: clip names, fps, thresholds, codec' },

@@ -1,5 +1,4 @@
 import type { SegmentDatabaseContent } from './SegmentDatabase';
-import { segmentBoxes } from './buildSegmentDatabase';
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { ROTATION_BYTES } from './rotationCodec';
 
@@ -41,7 +40,6 @@ export function tileSegmentDatabase(content: SegmentDatabaseContent, targetFrame
     clipRanges,
     segmentRanges,
     segmentMeans,
-    segmentBoxes: segmentBoxes(segmentMeans, segments * copies),
     limits: content.limits.slice(),
     coverage: content.coverage.slice(),
   };

@@ -26,7 +26,6 @@ export function writeSegmentDatabase(content: SegmentDatabaseContent): Uint8Arra
     clipRanges: content.clipRanges,
     segmentRanges: content.segmentRanges,
     segmentMeans: content.segmentMeans,
-    segmentBoxes: content.segmentBoxes,
     limits: content.limits,
     coverage: content.coverage,
     meta: metaBytes,

@@ -2,7 +2,7 @@ import { Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import { buildSegmentDatabase, CONTACT_SPEED } from '../../src/database/buildSegmentDatabase';
 import { decodeRotation, ROTATION_BYTES } from '../../src/database/rotationCodec';
-import { COVERAGE_GRID, SEGMENTS_PER_BOX } from '../../src/database/segmentsFormat';
+import { COVERAGE_GRID } from '../../src/database/segmentsFormat';
 import { averageQuaternions } from '../../src/math/quaternionAverage';
 import { octahedralCell } from '../../src/math/octahedral';
 import { bodyCentredPositions } from '../../src/motion/bodyCentredPositions';
@@ -37,7 +37,7 @@ describe('buildSegmentDatabase', () => {
       base += clip.frames;
     });
     expect([...content.segmentRanges]).toEqual(expected);
-    expect(content.segmentRanges.length / 3).toBeGreaterThan(SEGMENTS_PER_BOX);
+    expect(content.segmentRanges.length / 3).toBeGreaterThan(16);
   });
 
   it('must store every frame: rotations within 0.1°, root in mm relative to the clip start', () => {
@@ -74,25 +74,6 @@ describe('buildSegmentDatabase', () => {
         averageQuaternions(body[clip], (start * BONE_COUNT + bone) * 4, count, BONE_COUNT * 4, mean, 0);
         decodeRotation(content.segmentMeans, (s * BONE_COUNT + bone) * ROTATION_BYTES, stored, 0);
         expect(rotationAngleDegrees(stored, 0, mean, 0)).toBeLessThan(0.1);
-      }
-    }
-  });
-
-  it('must box every SEGMENTS_PER_BOX consecutive means (w ≥ 0)', () => {
-    const content = buildSegmentDatabase(smallClips(), SMALL_THRESHOLDS);
-    const segments = content.segmentRanges.length / 3;
-    expect(content.segmentBoxes.length).toBe(Math.ceil(segments / SEGMENTS_PER_BOX) * BONE_COUNT * 8);
-    const q = new Float32Array(4);
-    for (let s = 0; s < segments; s++) {
-      const box = Math.floor(s / SEGMENTS_PER_BOX);
-      for (let bone = 0; bone < BONE_COUNT; bone++) {
-        decodeRotation(content.segmentMeans, (s * BONE_COUNT + bone) * ROTATION_BYTES, q, 0);
-        const sign = q[3] < 0 ? -1 : 1;
-        const o = (box * BONE_COUNT + bone) * 8;
-        for (let c = 0; c < 4; c++) {
-          expect(sign * q[c]).toBeGreaterThanOrEqual(content.segmentBoxes[o + c]);
-          expect(sign * q[c]).toBeLessThanOrEqual(content.segmentBoxes[o + 4 + c]);
-        }
       }
     }
   });

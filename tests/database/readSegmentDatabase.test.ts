@@ -55,7 +55,6 @@ describe('readSegmentDatabase', () => {
     expect([...database.clipRanges]).toEqual([...content.clipRanges]);
     expect([...database.segmentRanges]).toEqual([...content.segmentRanges]);
     expect([...database.contacts]).toEqual([...content.contacts]);
-    expect([...database.segmentBoxes]).toEqual([...content.segmentBoxes]);
     expect([...database.limits]).toEqual([...content.limits]);
     expect([...database.coverage]).toEqual([...content.coverage]);
     const decoded = new Float32Array(4);
@@ -98,7 +97,7 @@ describe('readSegmentDatabase', () => {
     const before = input.slice();
     for (const source of [arrayBuffer, input]) {
       const database = readSegmentDatabase(source);
-      for (const array of [database.rotations, database.rootPositions, database.contacts, database.clipRanges, database.segmentRanges, database.segmentMeans, database.segmentBoxes, database.limits, database.coverage]) {
+      for (const array of [database.rotations, database.rootPositions, database.contacts, database.clipRanges, database.segmentRanges, database.segmentMeans, database.limits, database.coverage]) {
         expect(array.buffer === arrayBuffer).toBe(true);
       }
     }
@@ -123,7 +122,7 @@ describe('readSegmentDatabase', () => {
   it('must refuse a buffer shorter than the header or the block table with TRUNCATED', () => {
     expectReadError(copy().subarray(0, 10), 'TRUNCATED', /10 bytes, shorter than its 24-byte header/);
     expectReadError(new ArrayBuffer(0), 'TRUNCATED', /0 bytes/);
-    expectReadError(copy().slice(0, 100), 'TRUNCATED', /block table \(10 entries\) runs past the end of the 100-byte buffer/);
+    expectReadError(copy().slice(0, 100), 'TRUNCATED', /block table \(9 entries\) runs past the end of the 100-byte buffer/);
   });
 
   it('must refuse a wrong magic with BAD_MAGIC', () => {
@@ -132,10 +131,12 @@ describe('readSegmentDatabase', () => {
     expectReadError(corrupt, 'BAD_MAGIC', /starts with "GLTFSEGS", expected "HOTENSEG"/);
   });
 
-  it('must refuse version 2 with BAD_VERSION', () => {
+  it('must refuse another version (1, the layout with SBOX, or 3) with BAD_VERSION', () => {
     const corrupt = copy();
-    view(corrupt).setUint32(8, 2, true);
-    expectReadError(corrupt, 'BAD_VERSION', /version 2 is not supported \(this build reads version 1\)/);
+    view(corrupt).setUint32(8, 1, true);
+    expectReadError(corrupt, 'BAD_VERSION', /version 1 is not supported \(this build reads version 2\)/);
+    view(corrupt).setUint32(8, 3, true);
+    expectReadError(corrupt, 'BAD_VERSION', /version 3 is not supported \(this build reads version 2\)/);
   });
 
   it('must refuse a changed bone count with BAD_SKELETON', () => {
@@ -155,8 +156,8 @@ describe('readSegmentDatabase', () => {
     expectReadError(columnsChanged, 'BAD_BLOCK', /block SEGR has 2 columns, expected 3/);
 
     const typeChanged = copy();
-    view(typeChanged).setUint32(blockEntry(typeChanged, 'SBOX') + 4, 3, true);
-    expectReadError(typeChanged, 'BAD_BLOCK', /block SBOX has element type 3, expected 4/);
+    view(typeChanged).setUint32(blockEntry(typeChanged, 'LIMT') + 4, 3, true);
+    expectReadError(typeChanged, 'BAD_BLOCK', /block LIMT has element type 3, expected 4/);
 
     const misaligned = copy();
     const limitsEntry = blockEntry(misaligned, 'LIMT');
@@ -266,7 +267,7 @@ describe('readSegmentDatabase', () => {
   });
 
   it('must refuse a database without clips or segments with BAD_VALUE', () => {
-    const empty = { ...content, meta: { ...content.meta, clips: [] }, rotations: new Uint8Array(0), rootPositions: new Int16Array(0), contacts: new Uint8Array(0), clipRanges: new Int32Array(0), segmentRanges: new Int32Array(0), segmentMeans: new Uint8Array(0), segmentBoxes: new Float32Array(0) };
+    const empty = { ...content, meta: { ...content.meta, clips: [] }, rotations: new Uint8Array(0), rootPositions: new Int16Array(0), contacts: new Uint8Array(0), clipRanges: new Int32Array(0), segmentRanges: new Int32Array(0), segmentMeans: new Uint8Array(0) };
     expectReadError(writeSegmentDatabase(empty), 'BAD_VALUE', /has 0 clips and 0 segments, nothing to fill joints from/);
   });
 

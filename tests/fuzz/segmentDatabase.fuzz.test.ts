@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
 import type { SegmentDatabase } from '../../src/database/SegmentDatabase';
 import { SegmentDatabaseError, type SegmentDatabaseErrorCode } from '../../src/database/SegmentDatabaseError';
-import { BLOCK_ENTRY_BYTES, BLOCKS, ELEMENT_SIZE, type ElementType, HEADER_BYTES, SEGMENTS_PER_BOX } from '../../src/database/segmentsFormat';
+import { BLOCK_ENTRY_BYTES, BLOCKS, ELEMENT_SIZE, type ElementType, HEADER_BYTES } from '../../src/database/segmentsFormat';
 import { writeSegmentDatabase } from '../../src/database/writeSegmentDatabase';
 import { ROTATION_BYTES } from '../../src/database/rotationCodec';
 import { parseRecordingText } from '../../src/recording/parseRecordingLine';
@@ -244,7 +244,7 @@ function attack(base: Base, editor: ByteEditor, rng: Rng): { what: string; lengt
     }
     case 13: {
       // Values the synthesis reads as numbers: limits and priors set to NaN, ±Infinity or a negative.
-      const floats = entries.filter((e) => e.type === 4 && e.tag !== BLOCKS.segmentBoxes.tag);
+      const floats = entries.filter((e) => e.type === 4);
       const target = rng.pick(floats);
       const index = rng.int(0, target.bytes / 4 - 1);
       const value = rng.pick([Number.NaN, Number.POSITIVE_INFINITY, Number.NEGATIVE_INFINITY, -1, -0, 3.4e38]);
@@ -262,7 +262,7 @@ function attack(base: Base, editor: ByteEditor, rng: Rng): { what: string; lengt
     }
     case 15: {
       // Emptied: every per-frame, per-clip and per-segment block has no rows, and META names no clips.
-      const emptied: string[] = [BLOCKS.rotations, BLOCKS.rootPositions, BLOCKS.contacts, BLOCKS.clipRanges, BLOCKS.segmentRanges, BLOCKS.segmentMeans, BLOCKS.segmentBoxes].map((spec) => spec.tag);
+      const emptied: string[] = [BLOCKS.rotations, BLOCKS.rootPositions, BLOCKS.contacts, BLOCKS.clipRanges, BLOCKS.segmentRanges, BLOCKS.segmentMeans].map((spec) => spec.tag);
       for (const e of entries) {
         if (!emptied.includes(e.tag)) continue;
         editor.setU32(e.at + 8, 0);
@@ -299,12 +299,11 @@ function inconsistency(database: SegmentDatabase, input: Uint8Array): string | n
     ['clipRanges', database.clipRanges.length, clips * 2],
     ['segmentRanges', database.segmentRanges.length, segments * 3],
     ['segmentMeans', database.segmentMeans.length, segments * BONE_COUNT * ROTATION_BYTES],
-    ['segmentBoxes', database.segmentBoxes.length, Math.ceil(segments / SEGMENTS_PER_BOX) * BONE_COUNT * 8],
     ['limits', database.limits.length, BONE_COUNT * 4],
     ['coverage', database.coverage.length, BONE_COUNT * 256],
   ];
   for (const [name, actual, wanted] of expected) if (actual !== wanted) return `${name} has ${actual} values, expected ${wanted}`;
-  for (const array of [database.rotations, database.rootPositions, database.contacts, database.clipRanges, database.segmentRanges, database.segmentMeans, database.segmentBoxes, database.limits, database.coverage]) {
+  for (const array of [database.rotations, database.rootPositions, database.contacts, database.clipRanges, database.segmentRanges, database.segmentMeans, database.limits, database.coverage]) {
     if (array.buffer !== input.buffer || array.byteOffset + array.byteLength > input.byteOffset + input.byteLength) return 'a block view lies outside the input';
   }
   if (!(Number.isFinite(database.fps) && database.fps > 0)) return `fps is ${database.fps}`;
