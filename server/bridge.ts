@@ -47,6 +47,8 @@ export interface BridgeOptions {
   /** Most TCP connections at once, and from one remote address. */
   maxConnections?: number;
   maxConnectionsPerAddress?: number;
+  /** Whether loopback addresses count against maxConnectionsPerAddress (default false). */
+  capLoopbackPerAddress?: boolean;
   /** Timeouts against slow and idle clients (see BRIDGE_DEFAULTS). */
   firstByteTimeoutMs?: number;
   headersTimeoutMs?: number;
@@ -213,6 +215,7 @@ export async function startBridge(options: BridgeOptions = {}): Promise<BridgeHa
   const guard = guardConnections(server, {
     maxConnections: settings.maxConnections,
     maxConnectionsPerAddress: settings.maxConnectionsPerAddress,
+    capLoopback: settings.capLoopbackPerAddress,
     firstByteTimeoutMs: settings.firstByteTimeoutMs,
     sweepIntervalMs: settings.connectionsCheckIntervalMs,
   }, (reason) => refusalLog(`closed a connection: ${reason}`));

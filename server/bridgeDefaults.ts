@@ -13,6 +13,8 @@ export const BRIDGE_DEFAULTS = Object.freeze({
   /** TCP connections at once, and from one remote address (a browser opens ~6 per page, OBS a few more). */
   maxConnections: 2000,
   maxConnectionsPerAddress: 128,
+  /** Loopback addresses are not capped per address (a reverse proxy on this machine sends every viewer from 127.0.0.1). */
+  capLoopbackPerAddress: false,
   /** A connection that sends no byte within this is closed (Node's timeouts never close one). */
   firstByteTimeoutMs: 10_000,
   /** Whole request headers within this (slow-header clients), and the whole request within requestTimeoutMs. */

@@ -1,9 +1,10 @@
 import type { Server } from 'node:http';
 import type { Socket } from 'node:net';
+import { isLoopbackAddress } from './loopback';
 
 /**
  * TCP-level limits of the bridge's server: at most `maxConnections` sockets at once and at
- * most `maxConnectionsPerAddress` from one remote address (a socket over either cap is closed
+ * most `maxConnectionsPerAddress` from one remote address other than loopback (a socket over either cap is closed
  * at once, before any byte is read), and a socket that sends nothing at all within
  * `firstByteTimeoutMs` is closed. Node's own timeouts cover the rest (slow headers:
  * headersTimeout; slow bodies: requestTimeout; idle keep-alive: keepAliveTimeout), but none
@@ -13,6 +14,12 @@ import type { Socket } from 'node:net';
 export interface ConnectionGuardOptions {
   maxConnections: number;
   maxConnectionsPerAddress: number;
+  /**
+   * Whether loopback addresses count against maxConnectionsPerAddress. Off by default: behind a
+   * reverse proxy on this machine every viewer arrives from 127.0.0.1, and a program on this
+   * machine is out of the threat model (docs/security.md); the total cap still holds.
+   */
+  capLoopback: boolean;
   firstByteTimeoutMs: number;
   /** How often silent sockets are looked for, ms. */
   sweepIntervalMs: number;
@@ -44,7 +51,8 @@ export function guardConnections(server: Server, options: ConnectionGuardOptions
   server.on('connection', (socket: Socket) => {
     const key = addressKey(socket);
     const fromAddress = perAddress.get(key) ?? 0;
-    if (open >= options.maxConnections || fromAddress >= options.maxConnectionsPerAddress) {
+    const addressCapped = options.capLoopback || !isLoopbackAddress(key);
+    if (open >= options.maxConnections || (addressCapped && fromAddress >= options.maxConnectionsPerAddress)) {
       refused++;
       onRefused(open >= options.maxConnections ? `more than ${options.maxConnections} connections` : `more than ${options.maxConnectionsPerAddress} connections from one address`);
       socket.destroy();

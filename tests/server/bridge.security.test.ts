@@ -218,7 +218,8 @@ describe('bridge publish token', () => {
 
 describe('bridge connection limits', () => {
   it('must close connections over the per-address and total caps at once, and keep the others', async () => {
-    const b = await start({ maxConnectionsPerAddress: 3, maxConnections: 5 });
+    // Loopback addresses stand in for other machines here (capLoopbackPerAddress): tests reach no other address.
+    const b = await start({ maxConnectionsPerAddress: 3, maxConnections: 5, capLoopbackPerAddress: true });
     const open = (localAddress: string) =>
       new Promise<Socket>((resolve) => {
         const socket = connect({ port: b.port, host: '127.0.0.1', localAddress }, () => resolve(socket));
@@ -234,6 +235,13 @@ describe('bridge connection limits', () => {
     await until(() => b.stats().tcpConnections === 0);
     const { status } = parseHttpHead(await get(b.port, '/', `127.0.0.1:${b.port}`));
     expect(status).toBe(200);
+  });
+
+  it('must not cap loopback addresses per address by default (a reverse proxy on this machine sends every viewer from 127.0.0.1)', async () => {
+    const b = await start({ maxConnectionsPerAddress: 3 });
+    const viewers = await Promise.all([1, 2, 3, 4, 5].map(() => connectClient(b.socketUrl)));
+    for (const viewer of viewers) expect(await viewer.waitFor((m) => m.type === 'hello')).toBeDefined();
+    expect(b.stats().refusedConnections).toBe(0);
   });
 
   it('must keep a viewer served and answer GET / within 1 s while 300 idle and 50 slow-header clients hold connections, and close them by the timeouts', async () => {
