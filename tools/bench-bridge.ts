@@ -123,7 +123,11 @@ async function runViewerWorker(): Promise<void> {
         case 'exit':
           process.exit(0);
       }
-    })();
+    })().catch((error: unknown) => {
+      // A viewer that cannot connect (refused, reset) ends the run with a line, not a stack trace.
+      process.stderr.write(`bench:bridge: a viewer process failed: ${error instanceof Error ? error.message : String(error)}\n`);
+      process.exit(1);
+    });
   });
 }
 
@@ -186,7 +190,17 @@ async function runOrchestrator(argv: string[]): Promise<void> {
   const levels = (flag('--levels') ?? '1,100,500').split(',').map(Number);
   const viewerProcesses = Number(flag('--viewer-processes') ?? '2');
   const self = fileURLToPath(import.meta.url);
-  const spawnWorker = (role: string): ChildProcess => fork(self, ['--worker', role], { stdio: ['ignore', 'ignore', 'inherit', 'ipc'] });
+  const spawnWorker = (role: string): ChildProcess => {
+    const child = fork(self, ['--worker', role], { stdio: ['ignore', 'ignore', 'inherit', 'ipc'] });
+    // A worker that fails (its own line is on stderr) ends the run, instead of leaving it waiting.
+    child.once('exit', (code) => {
+      if (code !== 0 && code !== null) {
+        log(`the ${role} process exited with code ${code}; stopping`);
+        process.exit(1);
+      }
+    });
+    return child;
+  };
 
   const bridge = spawnWorker('bridge');
   const ready = await new Promise<Message>((resolve) => bridge.once('message', resolve));
