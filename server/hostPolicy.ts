@@ -141,6 +141,12 @@ export function createHostPolicy(options: HostPolicyOptions): HostPolicy {
     return parseAuthority(url.host, defaultPort);
   };
 
+  const isOwnPage = (origin: string | undefined): boolean => {
+    if (origin === undefined) return true;
+    const authority = originAuthority(origin);
+    return authority !== null && answersTo(authority);
+  };
+
   return {
     checkHost(hostHeader) {
       if (hostHeader === undefined || hostHeader === '') return { ok: false, reason: 'the request has no Host header' };
@@ -152,15 +158,9 @@ export function createHostPolicy(options: HostPolicyOptions): HostPolicy {
       return { ok: true, authority };
     },
     isOriginAllowed(origin) {
-      if (origin === undefined) return true;
-      if (allowedOrigins.includes('*') || allowedOrigins.includes(origin)) return true;
-      const authority = originAuthority(origin);
-      return authority !== null && answersTo(authority);
+      if (origin !== undefined && (allowedOrigins.includes('*') || allowedOrigins.includes(origin))) return true;
+      return isOwnPage(origin);
     },
-    isOwnPage(origin) {
-      if (origin === undefined) return true;
-      const authority = originAuthority(origin);
-      return authority !== null && answersTo(authority);
-    },
+    isOwnPage,
   };
 }
