@@ -18,6 +18,7 @@ import type { RenderLoop } from './app/renderLoop';
 import { FIRST_POSE_GRACE_MS } from './app/startupTiming';
 import { StatusPill } from './app/statusPill';
 import { DEFAULT_AVATAR_URL, parseAppOptions } from './app/urlOptions';
+import { CrowdNotice, UserSelection } from './app/userFilter';
 
 // Wiring only: bridge connection → synthesis worker → render loop, and the controls around them.
 // This module is small and starts the worker, the socket and the avatar's download at once; the
@@ -63,6 +64,8 @@ const worker = new SynthesisWorkerClient(createSynthesisWorker(), {
 const avatarDownloadAbort = new AbortController();
 const avatarDownload = startAvatarDownload(options.avatar ?? DEFAULT_AVATAR_URL, location.href, avatarDownloadAbort.signal);
 
+const users = new UserSelection(options.user);
+const crowd = new CrowdNotice(messages);
 const socketUrl = resolveSocketUrl(options.server, options.room, location.href);
 const statusPill = new StatusPill(() => connection.retryNow());
 const indicator = new PrivacyIndicator();
@@ -77,7 +80,9 @@ const connection = new BridgeConnection(socketUrl, browserConnectionEnvironment(
   },
   onFrame: (message, receivedAt) => {
     markMilestone('first-frame');
-    worker.sendFrame(message.frame.t, privacy.prepareUser(message.frame.users[0] ?? null), receivedAt, message.sentAt);
+    const selected = users.select(message.frame.users);
+    crowd.note(selected.truncated);
+    worker.sendFrame(message.frame.t, selected.users.map((user) => privacy.prepareUser(user)), receivedAt, message.sentAt);
   },
   onHello: (hello) => {
     markMilestone('socket-hello');

@@ -21,7 +21,10 @@
  *   {"databases": [{"kind", "frames", "segments", "median_ms", "p99_ms", "select_median_ms",
  *    "select_p99_ms", "selections"}, ...], "growth": {"median_ms": {"a", "b"}, "p99_ms": {...},
  *    "select_median_ms": {...}}}
- * (shipped first). Logs go to stderr. Building the varied databases takes about 2 minutes.
+ * (shipped first), and "people": {"1": {"median_ms", "p99_ms"}, "6": {...}}: the time of one
+ * frame for all its people together (PeopleSynthesis, a pipeline per person, as the worker
+ * runs them) on the shipped database, each person the same recording started at another frame
+ * and standing elsewhere. Logs go to stderr. Building the varied databases takes about 2 minutes.
  */
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -35,9 +38,10 @@ import { importBvh } from '../src/motion/bvhImport';
 import { simulateRecording } from '../src/simulation/simulateRecording';
 import { computeReliabilityPriors } from '../src/synthesis/reliability/reliabilityPriors';
 import { SynthesisPipeline } from '../src/synthesis/SynthesisPipeline';
+import { PeopleSynthesis } from '../src/synthesis/PeopleSynthesis';
 import { Synthesizer } from '../src/synthesis/Synthesizer';
 import { createSensorFrame, sensorFrameFromUser } from '../src/synthesis/sensorFrame';
-import type { RecordedFrame } from '../src/recording/recordingTypes';
+import type { RecordedFrame, RecordedUser } from '../src/recording/recordingTypes';
 import { DEFAULT_BVH_FOLDER, DEFAULT_DATABASE } from './repoPaths';
 import { percentile } from '../src/math/statistics';
 
@@ -132,6 +136,32 @@ function measure(kind: Kind, database: SegmentDatabase, recording: RecordedFrame
   };
 }
 
+/** Person k of a crowd: the recording's user `k * 211` frames on, 0.9 m further to the side per person. */
+function crowdUser(recording: RecordedFrame[], i: number, k: number): RecordedUser {
+  const user = recording[(i + k * 211) % recording.length].users[0];
+  return { id: k + 1, state: user.state, joints: user.joints.map((j) => (j === null ? null : [j[0] + 900 * k, ...j.slice(1)] as RecordedUser['joints'][number])) };
+}
+
+/** Per-frame time of `count` people together on one database (the worker's PeopleSynthesis). */
+function measurePeople(database: SegmentDatabase, recording: RecordedFrame[], count: number): { median_ms: number; p99_ms: number } {
+  const total = Math.round(seconds * 30);
+  const frames = Array.from({ length: recording.length }, (_, i) => Array.from({ length: count }, (_, k) => crowdUser(recording, i, k)));
+  const warmUp = new PeopleSynthesis(database);
+  for (let i = 0; i < recording.length; i++) warmUp.processFrame(frames[i], recording[i].t);
+  const people = new PeopleSynthesis(database);
+  const times = new Float64Array(total);
+  let t = 0;
+  for (let i = 0; i < total; i++) {
+    t += 1000 / 30;
+    const users = frames[i % frames.length];
+    const started = performance.now();
+    people.processFrame(users, t);
+    times[i] = performance.now() - started;
+  }
+  times.sort();
+  return { median_ms: Number(quantile(times, 0.5).toFixed(4)), p99_ms: Number(quantile(times, 0.99).toFixed(4)) };
+}
+
 /** Least-squares fit of log y = log a + b · log(frames / 1e6). */
 function powerLaw(points: readonly { frames: number; y: number }[]): { a: number; b: number } {
   const xs = points.map((p) => Math.log(p.frames / 1e6));
@@ -156,6 +186,11 @@ const plan: { kind: Kind; make: () => SegmentDatabase }[] = [
   ...[shipped.frames * 10, shipped.frames * 100, 1_000_000].map((target) => ({ kind: 'copies' as const, make: () => readSegmentDatabase(writeSegmentDatabase(tileSegmentDatabase(contentOf(shipped), target))) })),
   ...VARIED_FRAMES.map((target) => ({ kind: 'varied' as const, make: () => variedDatabase(shipped, target) })),
 ];
+const people: Record<string, { median_ms: number; p99_ms: number }> = {};
+for (const count of [1, 6]) {
+  people[String(count)] = measurePeople(shipped, recording, count);
+  log(`${count} ${count === 1 ? 'person' : 'people'} on the shipped database: ${JSON.stringify(people[String(count)])}`);
+}
 const results: Measurement[] = [];
 for (const { kind, make } of plan) {
   const database = make();
@@ -169,9 +204,10 @@ const growth = {
   p99_ms: powerLaw(fitted.map((r) => ({ frames: r.frames, y: r.p99_ms }))),
   select_median_ms: powerLaw(fitted.map((r) => ({ frames: r.frames, y: r.select_median_ms }))),
 };
-const output = { databases: results, growth };
+const output = { databases: results, growth, people };
 if (values.json) process.stdout.write(JSON.stringify(output) + '\n');
 else {
   for (const r of results) process.stdout.write(`${r.kind.padEnd(8)}${String(r.frames).padStart(9)} frames: median ${r.median_ms} ms, p99 ${r.p99_ms} ms per frame; frames that choose a segment: median ${r.select_median_ms}, p99 ${r.select_p99_ms} ms\n`);
   for (const [name, fit] of Object.entries(growth)) process.stdout.write(`growth of ${name}: ${fit.a} · (frames / 1e6)^${fit.b}\n`);
+  for (const [count, time] of Object.entries(people)) process.stdout.write(`${count} ${count === '1' ? 'person' : 'people'} per frame: median ${time.median_ms} ms, p99 ${time.p99_ms} ms\n`);
 }

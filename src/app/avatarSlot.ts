@@ -22,6 +22,8 @@ export interface AvatarSlotInfo {
  */
 export class AvatarSlot {
   private avatar: Avatar | null = null;
+  /** Where the avatar on screen came from (copies for other people load from it too). */
+  private avatarSource: AvatarSource | null = null;
   private generation = 0;
   private info: AvatarSlotInfo = { status: 'loading', source: DEFAULT_AVATAR_URL, kind: null, lastError: null };
   private readonly scene: AvatarScene;
@@ -41,6 +43,11 @@ export class AvatarSlot {
 
   get status(): AvatarSlotInfo {
     return this.info;
+  }
+
+  /** Where the avatar on screen came from (URL or file), and its label; null before one loaded. */
+  get source(): { readonly source: AvatarSource; readonly label: string } | null {
+    return this.avatarSource === null ? null : { source: this.avatarSource, label: this.info.source };
   }
 
   /**
@@ -84,6 +91,7 @@ export class AvatarSlot {
     this.scene.setAvatar(avatar);
     previous?.dispose();
     this.avatar = avatar;
+    this.avatarSource = source;
     this.info = { status: 'ready', source: label, kind: avatar.kind, lastError: this.info.lastError };
     this.onChange(avatar);
     return true;

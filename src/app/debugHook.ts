@@ -22,6 +22,8 @@ import type { RenderLoop } from './renderLoop';
  *   latency()  sensor-to-pose samples, ms: Date.now() − sentAt once each pose was applied to the avatar (on arrival)
  *   joints()   canonical joints of the pose on screen, projected to CSS pixels of the canvas
  *   messages() every message shown to the person, oldest first
+ *   people()   every person on screen: user id, slot, opacity, segment, the root given to their
+ *              avatar and their canonical joints projected to CSS pixels (as joints())
  */
 export interface HotenDebugHook {
   readonly version: 1;
@@ -31,6 +33,16 @@ export interface HotenDebugHook {
   latency(): number[];
   joints(): Partial<Record<CanonicalBoneName, [number, number]>>;
   messages(): UserMessage[];
+  people(): DebugPerson[];
+}
+
+export interface DebugPerson {
+  readonly userId: number;
+  readonly slot: number;
+  readonly opacity: number;
+  readonly segment: number;
+  readonly rootPosition: number[];
+  readonly joints: Partial<Record<CanonicalBoneName, [number, number]>>;
 }
 
 export interface DebugState {
@@ -119,22 +131,13 @@ export function installDebugHook(target: Window, sources: DebugSources): HotenDe
     },
     joints() {
       const loop = sources.loop;
-      const hipsHeight = sources.avatarHipsHeight();
-      const out: Partial<Record<CanonicalBoneName, [number, number]>> = {};
-      if (!loop.posed || hipsHeight === null) return out;
-      const scale = hipsHeight / CANONICAL_HIPS_HEIGHT;
-      const mirror = sources.view().mirror ? -1 : 1;
-      const canvas = sources.scene.canvas;
-      const width = canvas.clientWidth;
-      const height = canvas.clientHeight;
-      const point = new Vector3();
-      const { positions, offset } = loop.placement;
-      for (let b = 0; b < BONE_COUNT; b++) {
-        point.set(mirror * scale * (positions[b * 3] - offset[0]), scale * (positions[b * 3 + 1] - offset[1]), scale * (positions[b * 3 + 2] - offset[2]));
-        point.project(sources.scene.camera);
-        out[CANONICAL_BONES[b]] = [((point.x + 1) / 2) * width, ((1 - point.y) / 2) * height];
-      }
-      return out;
+      if (!loop.posed) return {};
+      return projectJoints(sources, loop.placement.positions, loop.placement.offset);
+    },
+    people() {
+      return sources.loop.people
+        .filter((view) => !Number.isNaN(view.displayedAt))
+        .map((view) => ({ userId: view.userId, slot: view.slot, opacity: view.opacity, segment: view.details.segment, rootPosition: Array.from(view.displayedRoot), joints: projectJoints(sources, view.placement.positions, view.placement.offset) }));
     },
     messages() {
       return [...sources.messages()];
@@ -142,4 +145,23 @@ export function installDebugHook(target: Window, sources: DebugSources): HotenDe
   });
   (target as unknown as { __hoten: HotenDebugHook }).__hoten = hook;
   return hook;
+}
+
+/** Canonical joints (placed by `offset`, scaled and mirrored like the avatar) projected to CSS pixels of the canvas. */
+function projectJoints(sources: DebugSources, positions: ArrayLike<number>, offset: ArrayLike<number>): Partial<Record<CanonicalBoneName, [number, number]>> {
+  const hipsHeight = sources.avatarHipsHeight();
+  const out: Partial<Record<CanonicalBoneName, [number, number]>> = {};
+  if (hipsHeight === null) return out;
+  const scale = hipsHeight / CANONICAL_HIPS_HEIGHT;
+  const mirror = sources.view().mirror ? -1 : 1;
+  const canvas = sources.scene.canvas;
+  const width = canvas.clientWidth;
+  const height = canvas.clientHeight;
+  const point = new Vector3();
+  for (let b = 0; b < BONE_COUNT; b++) {
+    point.set(mirror * scale * (positions[b * 3] - offset[0]), scale * (positions[b * 3 + 1] - offset[1]), scale * (positions[b * 3 + 2] - offset[2]));
+    point.project(sources.scene.camera);
+    out[CANONICAL_BONES[b]] = [((point.x + 1) / 2) * width, ((1 - point.y) / 2) * height];
+  }
+  return out;
 }

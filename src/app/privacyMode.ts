@@ -79,6 +79,8 @@ export class PrivacyMode {
    * bridge, the joints the bridge would have removed are set to null (in place: the decoded
    * frame is ours), so the synthesis never uses them although they were received.
    */
+  prepareUser(user: RecordedUser): RecordedUser;
+  prepareUser(user: RecordedUser | null): RecordedUser | null;
   prepareUser(user: RecordedUser | null): RecordedUser | null {
     if (user === null || !this.store.state.privacy || this.bridgePrivacy === true) return user;
     const joints = user.joints;

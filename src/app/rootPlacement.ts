@@ -53,8 +53,11 @@ export class RootPlacement {
    * @param rotations [B×4] canonical local rotations.
    * @param dtSeconds time since the previous update.
    * @param outRoot [3] the root to give the avatar. May alias nothing else.
+   * @param centre [x, z] to centre on instead of the person's own smoothed position (several
+   *   people share one centre, so they stand where the sensor sees them); the smoothing goes
+   *   on from it once it is no longer given.
    */
-  update(root: ArrayLike<number>, rotations: ArrayLike<number>, dtSeconds: number, outRoot: Float32Array): void {
+  update(root: ArrayLike<number>, rotations: ArrayLike<number>, dtSeconds: number, outRoot: Float32Array, centre?: ArrayLike<number>): void {
     forwardKinematics(rotations, root, REST_OFFSETS, this.positions, this.worldRotations);
     let contact = Number.POSITIVE_INFINITY;
     for (let i = 0; i < CONTACT_BONES.length; i++) {
@@ -73,6 +76,10 @@ export class RootPlacement {
       offset[0] += (root[0] - offset[0]) * horizontal;
       offset[2] += (root[2] - offset[2]) * horizontal;
       offset[1] = contact < offset[1] ? contact : offset[1] + (contact - offset[1]) * (1 - Math.exp(-dt / FLOOR_RISE_TIME_CONSTANT_S));
+    }
+    if (centre !== undefined) {
+      offset[0] = centre[0];
+      offset[2] = centre[1];
     }
     outRoot[0] = root[0] - offset[0];
     outRoot[1] = root[1] - offset[1];

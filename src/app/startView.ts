@@ -9,7 +9,9 @@ import { requireElement } from './dom';
 import type { FrameStats } from './frameStats';
 import { installIdleFade } from './idleControls';
 import { installShortcuts } from './keyboardShortcuts';
-import type { MessageArea } from './messageArea';
+import type { MessageArea, UserMessage } from './messageArea';
+import { PeopleAvatars } from './peopleAvatars';
+import { describePeople } from './peopleSummary';
 import { markMilestone } from './milestones';
 import { OverlayLegend } from './overlayLegend';
 import type { PrivacyMode } from './privacyMode';
@@ -60,13 +62,17 @@ export function startView(context: ViewContext): RenderLoop | null {
   scene.scene.add(overlay.object);
   const legend = new OverlayLegend();
   // The loop reads the avatar slot only when a frame is drawn, after both exist.
-  const renderLoop: RenderLoop = new RenderLoop(scene, { get current() { return avatars.current; } }, overlay, legend, stats, privacy);
-  const avatars = new AvatarSlot(scene, (message) => messages.show(message), (avatar) => {
+  const report = (message: UserMessage): void => messages.show(message);
+  const avatars = new AvatarSlot(scene, report, (avatar) => {
     markMilestone('avatar-ready');
+    people.avatarChanged();
     renderLoop.avatarChanged(avatar);
   });
+  // Everyone after the first person gets a copy of the page's avatar and an overlay of their own.
+  const people = new PeopleAvatars(scene, avatars, () => new SkeletonOverlay(), report);
+  const renderLoop: RenderLoop = new RenderLoop(scene, avatars, overlay, legend, stats, privacy, people);
 
-  const statsPanel = new StatsPanel(() => stats.snapshot());
+  const statsPanel = new StatsPanel(() => stats.snapshot(), () => describePeople(renderLoop.people, renderLoop.truncated));
   const loadFile = (file: File): void => void avatars.load(file, file.name);
   new ControlBar(store, loadFile);
   bindViewSettings(store, { scene, loop: renderLoop, statsPanel, legend, controls: uiLayer, root: document.documentElement });
@@ -76,6 +82,7 @@ export function startView(context: ViewContext): RenderLoop | null {
   const fitToWindow = (): void => {
     scene.setSize(window.innerWidth, window.innerHeight);
     overlay.setResolution(window.innerWidth, window.innerHeight);
+    people.setResolution(window.innerWidth, window.innerHeight);
   };
   fitToWindow();
   window.addEventListener('resize', fitToWindow);

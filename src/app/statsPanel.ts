@@ -8,7 +8,7 @@ function ms(value: number): string {
   return Number.isFinite(value) ? `${value.toFixed(1)} ms` : '–';
 }
 
-/** The stats panel (key S): render fps, frame age, sensor-to-screen age, worker and main-thread time. */
+/** The stats panel (key S): render fps, frame age, sensor-to-screen age, worker and main-thread time, and the people shown. */
 export class StatsPanel {
   private readonly root = requireElement('stats', HTMLElement);
   private readonly fps = requireElement('stat-fps', HTMLElement);
@@ -16,11 +16,15 @@ export class StatsPanel {
   private readonly wire = requireElement('stat-wire', HTMLElement);
   private readonly worker = requireElement('stat-worker', HTMLElement);
   private readonly main = requireElement('stat-main', HTMLElement);
+  private readonly people = requireElement('stat-people', HTMLElement);
   private readonly read: () => StatsSnapshot;
+  private readonly readPeople: () => string;
   private timer: number | null = null;
 
-  constructor(read: () => StatsSnapshot) {
+  /** @param readPeople the people line (describePeople in peopleSummary.ts). */
+  constructor(read: () => StatsSnapshot, readPeople: () => string = () => '–') {
     this.read = read;
+    this.readPeople = readPeople;
   }
 
   setVisible(visible: boolean): void {
@@ -41,5 +45,6 @@ export class StatsPanel {
     setText(this.wire, ms(stats.wireAgeMs));
     setText(this.worker, ms(stats.workerMs));
     setText(this.main, ms(stats.mainThreadMs));
+    setText(this.people, this.readPeople());
   }
 }

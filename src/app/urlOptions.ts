@@ -16,6 +16,8 @@ import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';
  *   avatar=URL                 avatar file (.vrm, .glb, .gltf); default avatar.glb
  *   overlay=1, stats=1         start with the skeleton overlay / stats panel shown
  *   quality=auto|high|low      render quality tier (src/render/renderQuality.ts)
+ *   user=ID|nearest            show one person only: the sensor's user ID, or whoever is
+ *                              nearest the sensor (default: everyone, up to six)
  *
  * A bad value never stops the page: the default is used and a warning says what is accepted.
  */
@@ -33,9 +35,14 @@ export interface AppOptions {
   readonly overlay: boolean;
   readonly stats: boolean;
   readonly quality: QualityRequest;
+  /** Whom to show: every person, one user id, or the person nearest the sensor. */
+  readonly user: UserFilter;
   /** One sentence per ignored value, for the message area. */
   readonly warnings: readonly string[];
 }
+
+/** `?user=`: everyone (the default), one sensor user id, or the nearest person. */
+export type UserFilter = { readonly kind: 'all' } | { readonly kind: 'id'; readonly id: number } | { readonly kind: 'nearest' };
 
 /** The avatar shipped in public/, resolved against the page's base URL. */
 export const DEFAULT_AVATAR_URL = 'avatar.glb';
@@ -91,6 +98,17 @@ function readFraming(params: URLSearchParams, warnings: string[]): Framing {
   return 'full';
 }
 
+function readUser(params: URLSearchParams, warnings: string[]): UserFilter {
+  const raw = params.get('user');
+  if (raw === null || raw.trim() === '') return { kind: 'all' };
+  const value = raw.trim().toLowerCase();
+  if (value === 'nearest') return { kind: 'nearest' };
+  if (value === 'all') return { kind: 'all' };
+  if (/^\d{1,9}$/.test(value) && Number(value) > 0) return { kind: 'id', id: Number(value) };
+  warnings.push(`Ignored user=${raw}: use user=nearest, user=all or a sensor user id such as user=1. Showing everyone.`);
+  return { kind: 'all' };
+}
+
 function readAvatar(params: URLSearchParams): string | null {
   const raw = params.get('avatar');
   return raw === null || raw.trim() === '' ? null : raw.trim();
@@ -116,6 +134,7 @@ export function parseAppOptions(search: string): AppOptions {
     overlay: readFlag(params, 'overlay', false, warnings),
     stats: readFlag(params, 'stats', false, warnings),
     quality: quality.quality,
+    user: readUser(params, warnings),
     warnings,
   };
 }

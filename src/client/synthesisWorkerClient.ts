@@ -92,13 +92,13 @@ export class SynthesisWorkerClient {
    * Hands one sensor frame to the worker.
    *
    * @param t sensor time, ms (frame.t).
-   * @param user the first user of the frame, or null.
+   * @param users the frame's users (every person; the worker synthesizes each).
    * @param receivedAt performance.now() when the wire message arrived.
    * @param sentAt the bridge's Date.now() send time, when known.
    */
-  sendFrame(t: number, user: RecordedUser | null, receivedAt: number, sentAt?: number): void {
+  sendFrame(t: number, users: RecordedUser[], receivedAt: number, sentAt?: number): void {
     if (this.disposed) return;
-    const message: FrameMessage = { type: 'frame', id: this.nextId++, t, user, receivedAt, sentAt };
+    const message: FrameMessage = { type: 'frame', id: this.nextId++, t, users, receivedAt, sentAt };
     if (!this.ready || this.inFlight.length >= MAX_FRAMES_IN_FLIGHT) {
       if (this.pending !== null) this.droppedFrames++;
       this.pending = message;

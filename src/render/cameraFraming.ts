@@ -79,10 +79,13 @@ const BOXES: Readonly<Record<Framing, FramingBox>> = {
  * @param aspect view width / height.
  * @param fovDegrees vertical field of view of the camera.
  * @param controlsShown whether the control bar is on the page (full framing leaves room under the feet for it).
+ * @param spread how far from the middle the farthest of several people stands, metres: the
+ *   box widens by it on both sides so that everyone stays in view (0 for one person).
  */
-export function frameCamera(framing: Framing, avatarHeight: number, aspect: number, fovDegrees: number, controlsShown = true): CameraPlacement {
+export function frameCamera(framing: Framing, avatarHeight: number, aspect: number, fovDegrees: number, controlsShown = true, spread = 0): CameraPlacement {
   const box = framing === 'full' && !controlsShown ? fullBox(BARE_FLOOR_MARGIN) : BOXES[framing];
-  const halfHeight = Math.max(box.height / 2, box.width / 2 / Math.max(aspect, 1e-3)) * avatarHeight;
+  const halfWidth = (box.width / 2) * avatarHeight + Math.max(0, spread);
+  const halfHeight = Math.max((box.height / 2) * avatarHeight, halfWidth / Math.max(aspect, 1e-3));
   const distance = halfHeight / Math.tan((fovDegrees * Math.PI) / 360);
   const centreY = box.centre * avatarHeight;
   return {

@@ -40,6 +40,11 @@ export interface AvatarScene {
   readonly rendererName: string;
   /** Shows an avatar (replacing the previous one) and reframes for its size; null removes it. The scene does not dispose avatars. */
   setAvatar(avatar: SceneAvatar | null): void;
+  /** Adds the avatar of another person beside the first (placed, mirrored and lit like it); the scene does not dispose it. */
+  addFigure(object: Object3D): void;
+  removeFigure(object: Object3D): void;
+  /** How far from the middle the farthest of several people stands, metres: the framing widens to keep everyone in view. */
+  setSpread(metres: number): void;
   setBackground(background: BackgroundSpec): void;
   setFraming(framing: Framing): void;
   /** Whether the control bar is shown: full framing leaves room under the feet for it. */
@@ -112,6 +117,7 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
   let backdrop: Backdrop | null = null;
   let framing: Framing = options.framing ?? 'full';
   let controlsShown = true;
+  let spread = 0;
   let avatarHeight = DEFAULT_AVATAR_HEIGHT;
   let current: SceneAvatar | null = null;
   let width = options.width ?? 640;
@@ -119,7 +125,7 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
 
   const fitCamera = (): void => {
     camera.aspect = width / height;
-    const placement = frameCamera(framing, avatarHeight, camera.aspect, FIELD_OF_VIEW, controlsShown);
+    const placement = frameCamera(framing, avatarHeight, camera.aspect, FIELD_OF_VIEW, controlsShown, spread);
     camera.position.set(...placement.position);
     camera.lookAt(...placement.target);
     camera.updateProjectionMatrix();
@@ -138,6 +144,19 @@ export function createScene(options: SceneOptions = {}): AvatarScene {
       if (avatar === null) return;
       avatarRoot.add(avatar.object);
       avatarHeight = avatar.hipsHeight * HEIGHT_PER_HIPS_HEIGHT;
+      fitCamera();
+    },
+    addFigure(object) {
+      avatarRoot.add(object);
+    },
+    removeFigure(object) {
+      avatarRoot.remove(object);
+    },
+    setSpread(metres) {
+      const next = Math.max(0, metres);
+      // Centimetres do not move the camera: no refit for every small change.
+      if (Math.abs(next - spread) < 0.01) return;
+      spread = next;
       fitCamera();
     },
     setBackground(background) {

@@ -9,13 +9,13 @@ import type { RecordedUser } from '../recording/recordingTypes';
  * Main → worker:
  *   init     the segment database (an ArrayBuffer transferred once, or the URL the worker
  *            downloads it from itself) and the initial config
- *   frame    one sensor frame (the first user of a recording/wire frame)
+ *   frame    one sensor frame: its users (every tracked person; a pipeline each, MAX_PEOPLE at most)
  *   config   privacy / K / half-life changes
  *   dispose  release everything; the worker answers 'disposed' and can then be terminated
  * Worker → main:
  *   loading  an init with databaseUrl was received and the download has started
  *   ready    the database was read; its size
- *   pose     the synthesized canonical pose for one frame
+ *   pose     the synthesized canonical pose of every person in one frame
  *   error    something failed; `code` is stable (see WorkerErrorCode), `message` says what and what to do
  */
 
@@ -38,8 +38,8 @@ export interface FrameMessage {
   id: number;
   /** Sensor timestamp of the frame, ms (recording `t`). */
   t: number;
-  /** The tracked user, or null when the frame has none. */
-  user: RecordedUser | null;
+  /** The frame's users (recording `users`): every person gets a pipeline of their own. */
+  users: RecordedUser[];
   /** performance.now() on the main thread when the frame arrived, for latency measurement. */
   receivedAt: number;
   /** Bridge wall-clock send time (Date.now() ms) if the wire message carried it. */
@@ -71,12 +71,10 @@ export interface ReadyMessage {
   segments: number;
 }
 
-export interface PoseMessage {
-  type: 'pose';
-  id: number;
-  t: number;
-  receivedAt: number;
-  sentAt?: number;
+/** One person's synthesized pose in a PoseMessage. */
+export interface PersonPose {
+  /** The sensor's user id. */
+  userId: number;
   /** [3] canonical root (hips) position, metres. */
   rootPosition: Float32Array;
   /** [B×4] canonical local rotations, x,y,z,w (CANONICAL_BONES order). */
@@ -89,7 +87,19 @@ export interface PoseMessage {
   jointReliable: Uint8Array;
   /** Index of the segment that fills the unreliable bones, or -1. */
   segment: number;
-  /** Worker time spent on this frame, ms. */
+}
+
+export interface PoseMessage {
+  type: 'pose';
+  id: number;
+  t: number;
+  receivedAt: number;
+  sentAt?: number;
+  /** Every person of the frame (the nearest MAX_PEOPLE), in the frame's order; empty when it had none. */
+  people: PersonPose[];
+  /** Users of the frame left out because it had more than MAX_PEOPLE (the farthest). */
+  truncated: number;
+  /** Worker time spent on this frame, all people together, ms. */
   workerMs: number;
 }
 

@@ -1,11 +1,10 @@
 import { readSegmentDatabase } from '../database/readSegmentDatabase';
 import { SegmentDatabaseError } from '../database/SegmentDatabaseError';
-import { SynthesisPipeline } from '../synthesis/SynthesisPipeline';
-import { createSensorFrame, sensorFrameFromUser } from '../synthesis/sensorFrame';
+import { PeopleSynthesis } from '../synthesis/PeopleSynthesis';
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { DatabaseDownloadError, downloadSegmentDatabase } from './downloadSegmentDatabase';
-import type { PoseMessage, WorkerErrorCode, WorkerReply, WorkerRequest } from './messages';
+import type { PersonPose, PoseMessage, WorkerErrorCode, WorkerReply, WorkerRequest } from './messages';
 import { DEFAULT_SYNTHESIS_CONFIG, isValidConfigValue, SYNTHESIS_CONFIG_RANGES, type SynthesisConfig } from '../synthesis/synthesisConfig';
 
 /** Posts a reply with an optional transfer list (the worker's postMessage, or a test's). */
@@ -17,17 +16,17 @@ export type DownloadDatabase = (url: string) => Promise<ArrayBuffer>;
 const CONFIG_KEYS = Object.keys(SYNTHESIS_CONFIG_RANGES) as readonly (keyof SynthesisConfig)[];
 
 /**
- * The synthesis worker's message loop, without the worker: it owns the database and the
- * pipeline (reliability + synthesis) and answers every request with `loading`, `ready`, `pose`,
- * `disposed` or `error` (stable code, message saying what and what to do). Nothing is
+ * The synthesis worker's message loop, without the worker: it owns the database and a
+ * pipeline per person (PeopleSynthesis: reliability + synthesis) and answers every request
+ * with `loading`, `ready`, `pose`, `disposed` or `error` (stable code, message saying what
+ * and what to do). Nothing is
  * swallowed: a frame that fails gives an error reply and the worker keeps serving.
  * Unknown message types are answered with BAD_MESSAGE (and logged, as DRACOLoader does).
  * An init with `databaseUrl` downloads the database first and answers when it is read; a
  * later init or a dispose makes the answer to an earlier download moot (it is dropped).
  */
 export class SynthesisWorkerHandler {
-  private pipeline: SynthesisPipeline | null = null;
-  private readonly frame = createSensorFrame();
+  private pipeline: PeopleSynthesis | null = null;
   private readonly post: PostReply;
   private readonly download: DownloadDatabase;
   /** Counts init and dispose requests, so a download that finishes late knows it is stale. */
@@ -96,7 +95,7 @@ export class SynthesisWorkerHandler {
     const segments = readSegmentDatabase(database);
     const checked = config === undefined ? {} : this.checkConfig(id, config);
     if (checked === null) return;
-    this.pipeline = new SynthesisPipeline(segments, checked);
+    this.pipeline = new PeopleSynthesis(segments, checked);
     this.post({ type: 'ready', id, frames: segments.frames, segments: segments.segments });
   }
 
@@ -139,18 +138,16 @@ export class SynthesisWorkerHandler {
       this.error(id, 'NOT_READY', 'frame before init: send init with the segment database first');
       return;
     }
-    const user = request.user;
-    if (user !== null && (typeof user !== 'object' || !Array.isArray(user.joints) || user.joints.length !== SENSOR_JOINT_COUNT)) {
-      this.error(id, 'BAD_FRAME', `frame ${id}: user.joints must be an array of ${SENSOR_JOINT_COUNT} entries (null or 9 numbers)`);
+    const users = request.users;
+    if (!Array.isArray(users)) {
+      this.error(id, 'BAD_FRAME', `frame ${id}: users must be an array of users ({id, state, joints}), empty when the frame has none`);
       return;
     }
-    if (user) {
-      for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-        const joint = user.joints[j];
-        if (joint !== null && !(Array.isArray(joint) && joint.length === 9 && joint.every((v) => typeof v === 'number' && Number.isFinite(v)))) {
-          this.error(id, 'BAD_FRAME', `frame ${id}: user.joints[${j}] must be null or 9 finite numbers`);
-          return;
-        }
+    for (let u = 0; u < users.length; u++) {
+      const problem = userProblem(users[u]);
+      if (problem !== null) {
+        this.error(id, 'BAD_FRAME', `frame ${id}: users[${u}]${problem}`);
+        return;
       }
     }
     if (typeof request.t !== 'number' || !Number.isFinite(request.t)) {
@@ -158,29 +155,29 @@ export class SynthesisWorkerHandler {
       return;
     }
     const started = performance.now();
-    sensorFrameFromUser(user, this.frame);
-    const output = this.pipeline.processFrame(this.frame, request.t);
-    // Fresh buffers per reply: they are transferred to the main thread.
-    const sensorPositions = new Float32Array(SENSOR_JOINT_COUNT * 3);
-    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-      const present = this.frame.confidences[j] >= 0;
-      for (let c = 0; c < 3; c++) sensorPositions[j * 3 + c] = present ? this.frame.positions[j * 3 + c] : Number.NaN;
-    }
-    const reply: PoseMessage = {
-      type: 'pose',
-      id,
-      t: request.t,
-      receivedAt: request.receivedAt,
-      sentAt: request.sentAt,
-      rootPosition: Float32Array.from(output.rootPosition),
-      rotations: new Float32Array(output.rotations.subarray(0, BONE_COUNT * 4)),
-      boneSource: Uint8Array.from(output.boneSource),
-      sensorPositions,
-      jointReliable: Uint8Array.from(output.jointReliable),
-      segment: output.segment,
-      workerMs: performance.now() - started,
-    };
-    this.post(reply, [reply.rootPosition.buffer, reply.rotations.buffer, reply.boneSource.buffer, reply.sensorPositions.buffer, reply.jointReliable.buffer]);
+    const result = this.pipeline.processFrame(users, request.t);
+    const transfer: Transferable[] = [];
+    const people = result.people.map(({ userId, frame, output }): PersonPose => {
+      // Fresh buffers per reply: they are transferred to the main thread.
+      const sensorPositions = new Float32Array(SENSOR_JOINT_COUNT * 3);
+      for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+        const present = frame.confidences[j] >= 0;
+        for (let c = 0; c < 3; c++) sensorPositions[j * 3 + c] = present ? frame.positions[j * 3 + c] : Number.NaN;
+      }
+      const pose: PersonPose = {
+        userId,
+        rootPosition: Float32Array.from(output.rootPosition),
+        rotations: new Float32Array(output.rotations.subarray(0, BONE_COUNT * 4)),
+        boneSource: Uint8Array.from(output.boneSource),
+        sensorPositions,
+        jointReliable: Uint8Array.from(output.jointReliable),
+        segment: output.segment,
+      };
+      transfer.push(pose.rootPosition.buffer, pose.rotations.buffer, pose.boneSource.buffer, pose.sensorPositions.buffer, pose.jointReliable.buffer);
+      return pose;
+    });
+    const reply: PoseMessage = { type: 'pose', id, t: request.t, receivedAt: request.receivedAt, sentAt: request.sentAt, people, truncated: result.truncated, workerMs: performance.now() - started };
+    this.post(reply, transfer);
   }
 
   /** Answers a request that threw: the error's stable code where it has one, else INTERNAL. */
@@ -195,4 +192,18 @@ export class SynthesisWorkerHandler {
   private error(id: number, code: WorkerErrorCode, message: string): void {
     this.post({ type: 'error', id, code, message });
   }
+}
+
+/** What is wrong with one user of a frame message (" .field: …"), or null when it is a user. */
+function userProblem(user: unknown): string | null {
+  if (!user || typeof user !== 'object') return ' must be a user object {id, state, joints}';
+  const { id, state, joints } = user as { id: unknown; state: unknown; joints: unknown };
+  if (typeof id !== 'number' || !Number.isInteger(id) || id <= 0) return '.id must be a positive whole number';
+  if (state !== 'tracked' && state !== 'calibrating' && state !== 'lost') return '.state must be "tracked", "calibrating" or "lost"';
+  if (!Array.isArray(joints) || joints.length !== SENSOR_JOINT_COUNT) return `.joints must be an array of ${SENSOR_JOINT_COUNT} entries (null or 9 numbers)`;
+  for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+    const joint: unknown = joints[j];
+    if (joint !== null && !(Array.isArray(joint) && joint.length === 9 && joint.every((v) => typeof v === 'number' && Number.isFinite(v)))) return `.joints[${j}] must be null or 9 finite numbers`;
+  }
+  return null;
 }

@@ -15,6 +15,7 @@ describe('parseAppOptions', () => {
       overlay: false,
       stats: false,
       quality: 'auto',
+      user: { kind: 'all' },
       warnings: [],
     });
   });

@@ -33,12 +33,8 @@ function pose(id: number): PoseMessage {
     id,
     t: id,
     receivedAt: 0,
-    rootPosition: new Float32Array(3),
-    rotations: new Float32Array(BONE_COUNT * 4),
-    boneSource: new Uint8Array(BONE_COUNT),
-    sensorPositions: new Float32Array(45),
-    jointReliable: new Uint8Array(15),
-    segment: 3,
+    people: [{ userId: 1, rootPosition: new Float32Array(3), rotations: new Float32Array(BONE_COUNT * 4), boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: new Uint8Array(15), segment: 3 }],
+    truncated: 0,
     workerMs: 1.5,
   };
 }
@@ -101,8 +97,8 @@ describe('SynthesisWorkerClient', () => {
   it('must hold frames until ready and then send only the newest', () => {
     const { worker, client, ready } = setup();
     client.init(new ArrayBuffer(8));
-    client.sendFrame(0, null, 1, 1000);
-    client.sendFrame(33, null, 2, 1033);
+    client.sendFrame(0, [], 1, 1000);
+    client.sendFrame(33, [], 2, 1033);
     expect(worker.frames()).toHaveLength(0);
     worker.reply({ type: 'ready', id: 1, frames: 10, segments: 2 });
     expect(ready()).toBe(1);
@@ -114,7 +110,7 @@ describe('SynthesisWorkerClient', () => {
     const { worker, client, poses, tick } = setup();
     worker.reply({ type: 'ready', id: 1, frames: 10, segments: 2 });
     const sent = MAX_FRAMES_IN_FLIGHT + 3;
-    for (let i = 0; i < sent; i++) client.sendFrame(i, null, i);
+    for (let i = 0; i < sent; i++) client.sendFrame(i, [], i);
     expect(worker.frames()).toHaveLength(MAX_FRAMES_IN_FLIGHT);
     expect(client.droppedFrames).toBe(2);
     const [first] = worker.frames();
@@ -127,10 +123,10 @@ describe('SynthesisWorkerClient', () => {
   it('must free a slot when a frame fails, and report the failure', () => {
     const { worker, client, failures } = setup();
     worker.reply({ type: 'ready', id: 1, frames: 10, segments: 2 });
-    for (let i = 0; i <= MAX_FRAMES_IN_FLIGHT; i++) client.sendFrame(i, null, i);
+    for (let i = 0; i <= MAX_FRAMES_IN_FLIGHT; i++) client.sendFrame(i, [], i);
     const [first] = worker.frames();
-    worker.reply({ type: 'error', id: first.id, code: 'BAD_FRAME', message: 'frame 3: user.joints[2] must be null or 9 finite numbers' });
-    expect(failures).toEqual([{ code: 'BAD_FRAME', message: 'Synthesis: frame 3: user.joints[2] must be null or 9 finite numbers.', fatal: false }]);
+    worker.reply({ type: 'error', id: first.id, code: 'BAD_FRAME', message: 'frame 3: users[0].joints[2] must be null or 9 finite numbers' });
+    expect(failures).toEqual([{ code: 'BAD_FRAME', message: 'Synthesis: frame 3: users[0].joints[2] must be null or 9 finite numbers.', fatal: false }]);
     expect(worker.frames()).toHaveLength(MAX_FRAMES_IN_FLIGHT + 1);
   });
 
@@ -162,7 +158,7 @@ describe('SynthesisWorkerClient', () => {
     client.dispose();
     expect(worker.posted.map((p) => p.message.type)).toEqual(['config', 'dispose']);
     expect(worker.terminated).toBe(true);
-    client.sendFrame(0, null, 0);
+    client.sendFrame(0, [], 0);
     client.configure({ k: 5 });
     expect(worker.posted).toHaveLength(2);
     expect(worker.onmessage).toBeNull();

@@ -58,4 +58,18 @@ describe('frameCamera', () => {
     expect(large.position[2]).toBeCloseTo(small.position[2] * 2, 6);
     expect(large.target[1]).toBeCloseTo(small.target[1] * 2, 6);
   });
+
+  it('must widen the view for several people standing apart, so that the farthest one is still inside', () => {
+    for (const framing of ['full', 'upper'] as const) {
+      const one = frameCamera(framing, 1.76, 16 / 9, 30);
+      const spread = 1.2;
+      const several = frameCamera(framing, 1.76, 16 / 9, 30, true, spread);
+      expect(several.position[2]).toBeGreaterThan(one.position[2]);
+      // Half the horizontal field of view at the avatars' distance covers the farthest person and their arm span.
+      const halfFovX = Math.atan(Math.tan((15 * Math.PI) / 180) * (16 / 9));
+      const seenHalfWidth = Math.tan(halfFovX) * several.position[2];
+      expect(seenHalfWidth).toBeGreaterThanOrEqual(spread + (framing === 'full' ? 0.5 : 0.25) * 1.76 - 1e-6);
+    }
+    expect(frameCamera('full', 1.76, 16 / 9, 30, true, 0)).toEqual(frameCamera('full', 1.76, 16 / 9, 30));
+  });
 });

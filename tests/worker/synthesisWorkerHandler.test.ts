@@ -44,7 +44,7 @@ function frameMessage(id: number, index = 0) {
   const frame = recording.frames[index];
   // The worker must never read truth: send the user without it.
   const { truth: _truth, ...user } = frame.users[0];
-  return { type: 'frame' as const, id, t: frame.t, user, receivedAt: 1, sentAt: 2 };
+  return { type: 'frame' as const, id, t: frame.t, users: [user], receivedAt: 1, sentAt: 2 };
 }
 
 describe('SynthesisWorkerHandler', () => {
@@ -144,13 +144,17 @@ describe('SynthesisWorkerHandler', () => {
       expect(reply.id).toBe(10 + i);
       expect(reply.t).toBe(recording.frames[i].t);
       expect(reply.sentAt).toBe(2);
-      expect(reply.rotations).toHaveLength(BONE_COUNT * 4);
-      expect(reply.rootPosition).toHaveLength(3);
-      expect(reply.boneSource).toHaveLength(BONE_COUNT);
-      expect(reply.sensorPositions).toHaveLength(45);
-      expect(reply.jointReliable).toHaveLength(15);
-      expect(Array.from(reply.rotations).every(Number.isFinite)).toBe(true);
-      expect(transfer).toContain(reply.rotations.buffer);
+      expect(reply.truncated).toBe(0);
+      expect(reply.people).toHaveLength(1);
+      const [person] = reply.people;
+      expect(person.userId).toBe(recording.frames[i].users[0].id);
+      expect(person.rotations).toHaveLength(BONE_COUNT * 4);
+      expect(person.rootPosition).toHaveLength(3);
+      expect(person.boneSource).toHaveLength(BONE_COUNT);
+      expect(person.sensorPositions).toHaveLength(45);
+      expect(person.jointReliable).toHaveLength(15);
+      expect(Array.from(person.rotations).every(Number.isFinite)).toBe(true);
+      expect(transfer).toContain(person.rotations.buffer);
       expect(reply.workerMs).toBeGreaterThanOrEqual(0);
     }
   });
@@ -159,23 +163,46 @@ describe('SynthesisWorkerHandler', () => {
     const { handler, replies } = harness();
     handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
     const bad = frameMessage(2);
-    handler.handle({ ...bad, user: { ...bad.user, joints: bad.user.joints.slice(0, 3) } });
-    handler.handle({ ...bad, id: 3, user: { ...bad.user, joints: bad.user.joints.map((j, i) => (i === 4 ? [1, 2, 'x'] : j)) } });
+    const [user] = bad.users;
+    handler.handle({ ...bad, users: [{ ...user, joints: user.joints.slice(0, 3) }] });
+    handler.handle({ ...bad, id: 3, users: [user, { ...user, id: 2, joints: user.joints.map((j, i) => (i === 4 ? [1, 2, 'x'] : j)) }] });
     handler.handle({ ...frameMessage(4), t: Number.NaN });
+    handler.handle({ ...bad, id: 6, users: [{ ...user, id: 0 }] });
+    handler.handle({ ...bad, id: 7, users: user });
     handler.handle(frameMessage(5));
     expect(replies.slice(1).map((r) => r.reply)).toMatchObject([
-      { type: 'error', id: 2, code: 'BAD_FRAME', message: expect.stringContaining('15 entries') },
-      { type: 'error', id: 3, code: 'BAD_FRAME', message: expect.stringContaining('joints[4]') },
+      { type: 'error', id: 2, code: 'BAD_FRAME', message: expect.stringContaining('users[0].joints must be an array of 15 entries') },
+      { type: 'error', id: 3, code: 'BAD_FRAME', message: expect.stringContaining('users[1].joints[4]') },
       { type: 'error', id: 4, code: 'BAD_FRAME' },
+      { type: 'error', id: 6, code: 'BAD_FRAME', message: expect.stringContaining('users[0].id') },
+      { type: 'error', id: 7, code: 'BAD_FRAME', message: expect.stringContaining('users must be an array') },
       { type: 'pose', id: 5 },
     ]);
   });
 
-  it('must accept a frame without a user (nobody tracked)', () => {
+  it('must accept a frame without users (nobody tracked) and answer with no people', () => {
     const { handler, last } = harness();
     handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
-    handler.handle({ type: 'frame', id: 2, t: 0, user: null, receivedAt: 0 });
-    expect(last()).toMatchObject({ type: 'pose', id: 2 });
+    handler.handle({ type: 'frame', id: 2, t: 0, users: [], receivedAt: 0 });
+    expect(last()).toMatchObject({ type: 'pose', id: 2, people: [], truncated: 0 });
+  });
+
+  it('must answer a frame of two people with a pose each, and truncate a crowd to the nearest six', () => {
+    const { handler, last } = harness();
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    const { users: [user] } = frameMessage(2);
+    const moved = (id: number, dz: number) => ({ ...user, id, joints: user.joints.map((j) => (j === null ? null : [j[0] + id * 300, j[1], j[2] + dz, ...j.slice(3)])) });
+    handler.handle({ type: 'frame', id: 2, t: 0, users: [moved(1, 0), moved(2, 500)], receivedAt: 0 });
+    const pair = last();
+    if (pair.type !== 'pose') throw new Error(`expected a pose, got ${pair.type}`);
+    expect(pair.people.map((p) => p.userId)).toEqual([1, 2]);
+    expect(pair.people[1].sensorPositions[0] - pair.people[0].sensorPositions[0]).toBeCloseTo(300, 3);
+    const crowd = [1, 2, 3, 4, 5, 6, 7, 8].map((id) => moved(id, id === 3 ? 4000 : id === 6 ? 3000 : 0));
+    handler.handle({ type: 'frame', id: 3, t: 33, users: crowd, receivedAt: 0 });
+    const truncated = last();
+    if (truncated.type !== 'pose') throw new Error(`expected a pose, got ${truncated.type}`);
+    expect(truncated.truncated).toBe(2);
+    expect(truncated.people.map((p) => p.userId)).toEqual([1, 2, 4, 5, 7, 8]);
   });
 
   it('must validate config and say which key is wrong', () => {
