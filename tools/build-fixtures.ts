@@ -32,9 +32,17 @@ for (const fixture of FIXTURE_SPECS) {
   } catch (error) {
     fail(`${fixture.file}: cannot read ${bvhPath} (${(error as Error).message}); the CMU clips belong in ../shared/mocap/cmu`);
   }
+  const moreTexts: string[] = [];
+  for (const more of command.moreBvh ?? []) {
+    try {
+      moreTexts.push(readFileSync(resolve(REPO_ROOT, more), 'utf8'));
+    } catch (error) {
+      fail(`${fixture.file}: cannot read ${resolve(REPO_ROOT, more)} (${(error as Error).message}); the CMU clips belong in ../shared/mocap/cmu`);
+    }
+  }
   let result: ReturnType<typeof simulateFromBvh>;
   try {
-    result = simulateFromBvh(command, bvhText);
+    result = simulateFromBvh(command, bvhText, moreTexts);
   } catch (error) {
     if (error instanceof SimulationError || error instanceof MotionImportError) fail(`${fixture.file}: ${error.message}`);
     throw error;

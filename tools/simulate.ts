@@ -1,10 +1,12 @@
 /**
- * npm run simulate -- --bvh CLIP.bvh --scenario NAME --seed N --out FILE.skel.jsonl
- *                     [--profile nite2|kinect1|kinect2|azure|webcam] [--start SECONDS] [--duration SECONDS]
- *                     [--distance METRES] [--rate FACTOR] [--no-truth] [--fps-override FPS]
- * Turns a motion-capture clip into what a Kinect + NiTE2 (or the tracker of another sensor
+ * npm run simulate -- --bvh CLIP.bvh [--bvh MORE.bvh ...] --scenario NAME --seed N --out FILE.skel.jsonl
+ *                     [--people 1..6] [--cross] [--profile nite2|kinect1|kinect2|azure|webcam]
+ *                     [--start SECONDS] [--duration SECONDS] [--distance METRES] [--rate FACTOR]
+ *                     [--no-truth] [--fps-override FPS]
+ * Turns motion-capture clips into what a Kinect + NiTE2 (or the tracker of another sensor
  * profile, docs/sensor-profiles.md) would report (skeleton-recording v1), with ground truth
- * unless --no-truth. Deterministic: the same command gives the same bytes.
+ * unless --no-truth; with --people N, N people side by side who hide each other and swap ids
+ * when they cross (tests/fixtures/README.md). Deterministic: the same command gives the same bytes.
  * Bad input exits with status 2 and one line saying what is wrong.
  */
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -47,7 +49,8 @@ try {
     process.exit(0);
   }
   command = parsed.command;
-  const { recording, text } = simulateFromBvh(command, readBvh(resolve(command.bvh)));
+  const moreBvh = (command.moreBvh ?? []).map((path) => readBvh(resolve(path)));
+  const { recording, text } = simulateFromBvh(command, readBvh(resolve(command.bvh)), moreBvh);
   const out = resolve(command.out);
   writeOutput(out, text);
   process.stderr.write(`simulate: ${out}: ${Buffer.byteLength(text)} bytes\n${describeRecording(recording)}\n`);

@@ -22,7 +22,7 @@ import type { RenderLoop } from './renderLoop';
  *   latency()  sensor-to-pose samples, ms: Date.now() − sentAt once each pose was applied to the avatar (on arrival)
  *   joints()   canonical joints of the pose on screen, projected to CSS pixels of the canvas
  *   messages() every message shown to the person, oldest first
- *   people()   every person on screen: user id, slot, opacity, segment, the root given to their
+ *   people()   every person on screen: user id, person, slot, opacity, segment, the root given to their
  *              avatar and their canonical joints projected to CSS pixels (as joints())
  */
 export interface HotenDebugHook {
@@ -38,6 +38,8 @@ export interface HotenDebugHook {
 
 export interface DebugPerson {
   readonly userId: number;
+  /** The worker's stable number for the person (the sensor's id can change). */
+  readonly person: number;
   readonly slot: number;
   readonly opacity: number;
   readonly segment: number;
@@ -137,7 +139,7 @@ export function installDebugHook(target: Window, sources: DebugSources): HotenDe
     people() {
       return sources.loop.people
         .filter((view) => !Number.isNaN(view.displayedAt))
-        .map((view) => ({ userId: view.userId, slot: view.slot, opacity: view.opacity, segment: view.details.segment, rootPosition: Array.from(view.displayedRoot), joints: projectJoints(sources, view.placement.positions, view.placement.offset) }));
+        .map((view) => ({ userId: view.userId, person: view.person, slot: view.slot, opacity: view.opacity, segment: view.details.segment, rootPosition: Array.from(view.displayedRoot), joints: projectJoints(sources, view.placement.positions, view.placement.offset) }));
     },
     messages() {
       return [...sources.messages()];

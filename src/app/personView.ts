@@ -35,7 +35,10 @@ export class PoseDetails {
  * it is the lowest free one when the person appears. Allocates nothing per pose or frame.
  */
 export class PersonView {
-  readonly userId: number;
+  /** The person (PersonPose.person): what the view follows. */
+  readonly person: number;
+  /** The sensor's id for them, from their newest pose (it can change when the sensor exchanges two ids). */
+  userId: number;
   readonly slot: number;
   readonly details = new PoseDetails();
   /** [3] the root given to the avatar on the last posed frame (after placement), canonical metres. */
@@ -56,7 +59,8 @@ export class PersonView {
   private readonly interpolator = new PoseInterpolator();
   private lastShownAt: number | null = null;
 
-  constructor(userId: number, slot: number) {
+  constructor(person: number, userId: number, slot: number) {
+    this.person = person;
     this.userId = userId;
     this.slot = slot;
   }
@@ -74,6 +78,7 @@ export class PersonView {
   /** A worker pose of this person. */
   accept(pose: PersonPose, message: PoseMessage, arrivedAt: number): void {
     this.missingSince = Number.NaN;
+    this.userId = pose.userId;
     this.interpolator.push(pose.rootPosition, pose.rotations, message.t, arrivedAt);
     const details = this.details;
     details.t = message.t;

@@ -60,7 +60,7 @@ export class RenderLoop {
   truncated = 0;
   readonly stage = new StageLayout();
   /** Stands in for the primary person before anyone was seen. */
-  private readonly nobody = new PersonView(0, 0);
+  private readonly nobody = new PersonView(0, 0, 0);
   private primaryView: PersonView | null = null;
   private readonly scene: AvatarScene;
   private readonly avatars: AvatarSource;
@@ -140,8 +140,8 @@ export class RenderLoop {
    * applied: the wait for the display's next frame is all that follows.
    */
   acceptPose(pose: PoseMessage, arrivedAt: number): void {
-    for (const person of pose.people) this.viewOf(person.userId)?.accept(person, pose, arrivedAt);
-    for (const view of this.people) if (!pose.people.some((person) => person.userId === view.userId)) view.missing(arrivedAt);
+    for (const person of pose.people) this.viewOf(person.person, person.userId)?.accept(person, pose, arrivedAt);
+    for (const view of this.people) if (!pose.people.some((person) => person.person === view.person)) view.missing(arrivedAt);
     this.truncated = pose.truncated;
     this.choosePrimary(arrivedAt);
     this.stats.notePose(pose.workerMs, arrivedAt - pose.receivedAt);
@@ -184,14 +184,14 @@ export class RenderLoop {
     this.handle = null;
   }
 
-  /** The view of a user id, made (in the lowest free slot) when it is new; null when every slot is taken. */
-  private viewOf(userId: number): PersonView | null {
-    const known = this.people.find((view) => view.userId === userId);
+  /** The view of a person, made (in the lowest free slot) when they are new; null when every slot is taken. */
+  private viewOf(person: number, userId: number): PersonView | null {
+    const known = this.people.find((view) => view.person === person);
     if (known !== undefined) return known;
     let slot = 0;
     while (slot < MAX_PEOPLE && this.people.some((view) => view.slot === slot)) slot++;
     if (slot >= MAX_PEOPLE) return null;
-    const view = new PersonView(userId, slot);
+    const view = new PersonView(person, userId, slot);
     // The first person of an empty page is shown at once; people who join fade in.
     if (this.people.length === 0 && !this.posed) view.opacity = 1;
     this.people.push(view);

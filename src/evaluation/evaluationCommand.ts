@@ -7,6 +7,7 @@ import type { FillerKind, PipelineOptions } from '../synthesis/SynthesisPipeline
 import { EvaluationError } from './EvaluationError';
 import { EvaluationRun, type EvaluationSettings, type RecordingResult } from './evaluateRecording';
 import { buildReport, formatReport, type EvaluationReport } from './evaluationReport';
+import { parseUserSelection, type UserSelection } from './userSelection';
 
 /** Where the command writes (process.stdout/stderr in the CLI, buffers in tests). */
 export interface CommandIo {
@@ -14,7 +15,7 @@ export interface CommandIo {
   stderr(text: string): void;
 }
 
-export const EVAL_USAGE = 'usage: npm run eval -- [--json] [--without-truth] [--database FILE] [--filler segments|hold] RECORDING.skel.jsonl [MORE.skel.jsonl ...]';
+export const EVAL_USAGE = 'usage: npm run eval -- [--json] [--without-truth] [--user ID|all] [--database FILE] [--filler segments|hold] RECORDING.skel.jsonl [MORE.skel.jsonl ...]';
 
 /** What the synthesis method is, for the report's `note`. */
 export const FILLER_NOTES: Readonly<Record<FillerKind, string>> = Object.freeze({
@@ -28,12 +29,14 @@ export interface ParsedEvalArgs {
   withoutTruth: boolean;
   database: string | null;
   filler: FillerKind;
+  /** `--user`: which user of each frame to score (default the first, as the contract says). */
+  user: UserSelection;
   files: string[];
 }
 
 /** Parses the command line. Throws EvaluationError (BAD_ARGUMENT). */
 export function parseEvalArgs(args: readonly string[]): ParsedEvalArgs | 'help' {
-  const parsed: ParsedEvalArgs = { json: false, withoutTruth: false, database: null, filler: 'segments', files: [] };
+  const parsed: ParsedEvalArgs = { json: false, withoutTruth: false, database: null, filler: 'segments', user: 'first', files: [] };
   for (let i = 0; i < args.length; i++) {
     const arg = args[i];
     if (arg === '--help' || arg === '-h') return 'help';
@@ -49,6 +52,8 @@ export function parseEvalArgs(args: readonly string[]): ParsedEvalArgs | 'help' 
       const value = arg === '--filler' ? args[++i] : arg.slice('--filler='.length);
       if (value !== 'segments' && value !== 'hold') throw new EvaluationError('BAD_ARGUMENT', `--filler ${value ?? ''}: expected segments or hold`);
       parsed.filler = value;
+    } else if (arg === '--user' || arg.startsWith('--user=')) {
+      parsed.user = parseUserSelection(arg === '--user' ? args[++i] : arg.slice('--user='.length));
     } else if (arg.startsWith('--')) {
       throw new EvaluationError('BAD_ARGUMENT', `unknown option ${arg}; ${EVAL_USAGE}`);
     } else {
@@ -86,7 +91,7 @@ export async function evaluateFiles(
   return (await evaluateFilesWithTimes(files, database, { filler }, log, settings)).report;
 }
 
-/** evaluateFiles with any pipeline options, plus the reliability stage's time per frame (ms) of every frame and the synthesis's lag (LagAccumulator). */
+/** evaluateFiles with any pipeline options, plus the reliability stage's time per frame (ms) of every frame and the synthesis's lag (LagAccumulator), both of the selected user. */
 export async function evaluateFilesWithTimes(
   files: readonly string[],
   database: SegmentDatabase,
@@ -100,7 +105,7 @@ export async function evaluateFilesWithTimes(
     log(`eval: ${file}`);
     results.push(await run.evaluate(file));
   }
-  return { report: buildReport(results, FILLER_NOTES[options.filler ?? 'segments']), reliabilityTimes: run.reliabilityTimes, lagFrames: run.lag.lagFrames };
+  return { report: buildReport(results, FILLER_NOTES[options.filler ?? 'segments'], settings.user), reliabilityTimes: run.reliabilityTimes, lagFrames: run.lag.lagFrames };
 }
 
 /** True for the errors that mean "this input cannot be evaluated" (exit 2), not a bug. */
@@ -121,7 +126,7 @@ export async function runEvaluationCommand(args: readonly string[], io: CommandI
     }
     const databaseFile = parsed.database ?? defaults.database;
     const database = await loadDatabase(databaseFile);
-    const report = await evaluateFiles(parsed.files, database, parsed.filler, (line) => io.stderr(line + '\n'), { withoutTruth: parsed.withoutTruth });
+    const report = await evaluateFiles(parsed.files, database, parsed.filler, (line) => io.stderr(line + '\n'), { withoutTruth: parsed.withoutTruth, user: parsed.user });
     io.stdout(parsed.json ? JSON.stringify(report) + '\n' : formatReport(report));
     return 0;
   } catch (error) {

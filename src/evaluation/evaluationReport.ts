@@ -2,14 +2,34 @@ import { SENSOR_JOINTS } from '../skeleton/sensorJoints';
 import { METHOD_NAMES, type MethodName, type RecordingResult } from './evaluateRecording';
 import { MetricsAccumulator, type MethodMetrics } from './MetricsAccumulator';
 import { TakeMetricsAccumulator } from './TakeMetricsAccumulator';
+import type { UserSelection } from './userSelection';
 
-/** The JSON of `npm run eval -- --json` (../shared/spec/evaluation.md). */
+/**
+ * The JSON of `npm run eval -- --json` (../shared/spec/evaluation.md). `user` and `users` are
+ * this project's additions for recordings of several people (docs/evaluation.md): without
+ * `--user` the output is exactly the contract's.
+ */
 export interface EvaluationReport {
   version: 1;
   recordings: number;
   frames: number;
   methods: Record<MethodName, MethodMetrics>;
   perRecording: { file: string; frames: number; methods: Record<MethodName, MethodMetrics> }[];
+  /** `--user ID`: the id whose scores `methods` and `perRecording` are. */
+  user?: number;
+  /** `--user all`: every user id scored on its own, keyed by id (`methods` and `perRecording` stay the first user's). */
+  users?: Record<string, UserReport>;
+}
+
+/** One user id of a `--user all` run, over the recordings in which the id appears. */
+export interface UserReport {
+  recordings: number;
+  /** Frames read in those recordings. */
+  frames: number;
+  /** Frames in which the id was there to score. */
+  framesWithUser: number;
+  methods: Record<MethodName, MethodMetrics>;
+  perRecording: { file: string; frames: number; framesWithUser: number; methods: Record<MethodName, MethodMetrics> }[];
 }
 
 function methodsJson(methods: Record<MethodName, MetricsAccumulator>, takes: Record<MethodName, TakeMetricsAccumulator> | null, note: string): Record<MethodName, MethodMetrics> {
@@ -19,30 +39,67 @@ function methodsJson(methods: Record<MethodName, MetricsAccumulator>, takes: Rec
   return out;
 }
 
+/** The scores of one user over one recording, with the recording they come from. */
+interface ScoredPart {
+  readonly file: string;
+  readonly frames: number;
+  readonly methods: Record<MethodName, MetricsAccumulator>;
+  readonly takes: Record<MethodName, TakeMetricsAccumulator> | null;
+}
+
+/** Pooled metrics of the parts (every (frame, joint) pair counts once; longest_rejection_s is the longest of any). */
+function pooledJson(parts: readonly ScoredPart[], withTakes: boolean, note: string): Record<MethodName, MethodMetrics> {
+  const pooled = {} as Record<MethodName, MetricsAccumulator>;
+  const pooledTakes = withTakes ? ({} as Record<MethodName, TakeMetricsAccumulator>) : null;
+  for (const name of METHOD_NAMES) {
+    pooled[name] = new MetricsAccumulator(name === 'synthesis');
+    for (const part of parts) pooled[name].merge(part.methods[name]);
+    if (pooledTakes === null) continue;
+    pooledTakes[name] = new TakeMetricsAccumulator();
+    for (const part of parts) pooledTakes[name].merge(part.takes![name]);
+  }
+  return methodsJson(pooled, pooledTakes, note);
+}
+
 /**
  * Builds the report: pooled metrics over all recordings (every (frame, joint) pair counts once;
  * longest_rejection_s is the longest of any recording) and the same per recording. `note` says
  * what the synthesis method is. The take fields are there when the results have them (a
- * `--without-truth` run gives them to every recording).
+ * `--without-truth` run gives them to every recording). `selection` is the run's `--user`:
+ * an id adds `user`; 'all' adds `users`, built the same way per user id.
  */
-export function buildReport(results: readonly RecordingResult[], note: string): EvaluationReport {
-  const pooled = {} as Record<MethodName, MetricsAccumulator>;
+export function buildReport(results: readonly RecordingResult[], note: string, selection: UserSelection = 'first'): EvaluationReport {
   const withTakes = results.length > 0 && results.every((result) => result.takes !== null);
-  const pooledTakes = withTakes ? ({} as Record<MethodName, TakeMetricsAccumulator>) : null;
-  for (const name of METHOD_NAMES) {
-    pooled[name] = new MetricsAccumulator(name === 'synthesis');
-    for (const result of results) pooled[name].merge(result.methods[name]);
-    if (pooledTakes === null) continue;
-    pooledTakes[name] = new TakeMetricsAccumulator();
-    for (const result of results) pooledTakes[name].merge(result.takes![name]);
-  }
-  return {
+  const report: EvaluationReport = {
     version: 1,
     recordings: results.length,
     frames: results.reduce((sum, result) => sum + result.frames, 0),
-    methods: methodsJson(pooled, pooledTakes, note),
+    methods: pooledJson(results, withTakes, note),
     perRecording: results.map((result) => ({ file: result.file, frames: result.frames, methods: methodsJson(result.methods, withTakes ? result.takes : null, note) })),
   };
+  if (typeof selection === 'number') report.user = selection;
+  if (selection === 'all') report.users = usersJson(results, withTakes, note);
+  return report;
+}
+
+/** `users` of a `--user all` report: per id (ascending), the recordings in which it appears. */
+function usersJson(results: readonly RecordingResult[], withTakes: boolean, note: string): Record<string, UserReport> {
+  const ids = [...new Set(results.flatMap((result) => [...(result.users?.keys() ?? [])]))].sort((a, b) => a - b);
+  const users: Record<string, UserReport> = {};
+  for (const id of ids) {
+    const parts = results.flatMap((result) => {
+      const scores = result.users?.get(id);
+      return scores === undefined ? [] : [{ file: result.file, frames: result.frames, framesWithUser: scores.scoredFrames, methods: scores.methods, takes: scores.takes }];
+    });
+    users[String(id)] = {
+      recordings: parts.length,
+      frames: parts.reduce((sum, part) => sum + part.frames, 0),
+      framesWithUser: parts.reduce((sum, part) => sum + part.framesWithUser, 0),
+      methods: pooledJson(parts, withTakes, note),
+      perRecording: parts.map((part) => ({ file: part.file, frames: part.frames, framesWithUser: part.framesWithUser, methods: methodsJson(part.methods, withTakes ? part.takes : null, note) })),
+    };
+  }
+  return users;
 }
 
 const COLUMNS: readonly { title: string; value: (m: MethodMetrics) => number | null | undefined; digits: number }[] = [
@@ -109,7 +166,11 @@ export function formatTakeTable(methods: Record<MethodName, MethodMetrics>): str
   ].join('\n');
 }
 
-/** The readable form of the report (without --json). */
+/**
+ * The readable form of the report (without --json): the pooled tables, then one per recording;
+ * with `--user ID` the heading names the user; with `--user all` a section per user id follows
+ * (pooled, then per recording when the id appears in several).
+ */
 export function formatReport(report: EvaluationReport): string {
   const parts: string[] = [];
   const withTakes = report.methods.synthesis.rejected_by_joint !== undefined;
@@ -120,7 +181,8 @@ export function formatReport(report: EvaluationReport): string {
       parts.push(formatTakeTable(methods));
     }
   };
-  parts.push(`${report.recordings} recording(s), ${report.frames} frames — all recordings pooled:`);
+  const whose = report.user !== undefined ? `user ${report.user}` : report.users !== undefined ? 'the first user of each frame' : '';
+  parts.push(`${report.recordings} recording(s), ${report.frames} frames — ${whose === '' ? '' : `${whose}, `}all recordings pooled:`);
   tables(report.methods);
   if (report.methods.synthesis.note) parts.push(`synthesis: ${report.methods.synthesis.note}`);
   if (report.perRecording.length > 1) {
@@ -128,6 +190,18 @@ export function formatReport(report: EvaluationReport): string {
       parts.push('');
       parts.push(`${recording.file} (${recording.frames} frames):`);
       tables(recording.methods);
+    }
+  }
+  for (const [id, user] of Object.entries(report.users ?? {})) {
+    parts.push('');
+    parts.push(`user ${id} (in ${user.framesWithUser} of ${user.frames} frames, ${user.recordings} recording(s)) — pooled:`);
+    tables(user.methods);
+    if (user.perRecording.length > 1) {
+      for (const recording of user.perRecording) {
+        parts.push('');
+        parts.push(`user ${id}, ${recording.file} (in ${recording.framesWithUser} of ${recording.frames} frames):`);
+        tables(recording.methods);
+      }
     }
   }
   return parts.join('\n') + '\n';

@@ -6,8 +6,8 @@ import { CodedError } from '../errors/CodedError';
  *   BAD_SEED          the seed is not a whole number in 0..4294967295
  *   UNKNOWN_SCENARIO  the scenario name is not one of SCENARIO_NAMES
  *   UNKNOWN_PROFILE   the sensor profile name is not one of SENSOR_PROFILE_NAMES
- *   BAD_OPTION        an option is missing, malformed or out of range (distance, rate, fps, ...)
- *   BAD_WINDOW        --start/--duration select no frames of the clip
+ *   BAD_OPTION        an option is missing, malformed or out of range (distance, rate, fps, people, ...)
+ *   BAD_WINDOW        --start/--duration select no frames of the clip (or of a clip reused for several people)
  *   INPUT_NOT_FOUND   the BVH file does not exist or cannot be read
  *   OUTPUT_FAILED     the output file cannot be created or written
  */

@@ -38,6 +38,7 @@ export const FIXTURE_SPECS: readonly FixtureSpec[] = Object.freeze([
   spec('eval-privacy', 'privacy mode (7 joints null), with truth of all 15', '29_03', 'privacy', 8, ['--start', '12', '--duration', '5']),
   spec('occluded-arm', 'an arm lost (pc 0) for seconds at a time, for the browser overlay test; no truth', '14_24', 'long-occlusion', 9, ['--start', '5', '--duration', '8', '--no-truth']),
   spec('privacy-standing', 'a standing person in privacy mode, as the wire delivers it; no truth', '14_04', 'privacy', 10, ['--start', '0', '--duration', '6', '--no-truth']),
+  spec('two-people', 'two people side by side at different depths (directing traffic, each their own clip), for the several-people browser test; no truth', '14_24', 'clean', 31, ['--bvh', `${CMU}/14_25.bvh`, '--people', '2', '--start', '4', '--duration', '8', '--no-truth']),
 ]);
 
 /** The command line for a fixture as a user types it (README). */

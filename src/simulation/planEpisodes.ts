@@ -140,7 +140,7 @@ const KIND_OF: Readonly<Record<Exclude<ScenarioName, 'clean' | 'privacy' | 'mixe
 };
 
 /** A uniformly distributed unit vector (three draws). */
-function randomDirection(rng: Rng): [number, number, number] {
+export function randomDirection(rng: Rng): [number, number, number] {
   const x = rng.gaussian();
   const y = rng.gaussian();
   const z = rng.gaussian();

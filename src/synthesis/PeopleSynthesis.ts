@@ -15,9 +15,23 @@ export const MAX_PEOPLE = 6;
  */
 export const FORGET_AFTER_MS = 3000;
 
+/**
+ * Two ids whose skeletons jumped onto each other's last places are taken as the sensor exchanging
+ * them (two people crossing in its view): their pipelines are exchanged too when going to the
+ * other's place costs less than this fraction of staying, and staying would move them more
+ * than SWAP_MIN_JUMP_MM between frames together.
+ */
+export const SWAP_COST_RATIO = 0.5;
+export const SWAP_MIN_JUMP_MM = 250;
+
 /** One person's result for a frame. `frame` and `output` are owned by the person's pipeline and rewritten by its next frame. */
 export interface PersonResult {
   readonly userId: number;
+  /**
+   * The person behind the id: stable while the pipeline lives, also when the sensor exchanges
+   * two people's ids (the pipelines follow the people, not the ids).
+   */
+  readonly person: number;
   /** The sensor frame the pipeline was given (the user's joints, flat). */
   readonly frame: SensorFrame;
   readonly output: PipelineOutput;
@@ -31,9 +45,12 @@ export interface PeopleFrameResult {
 }
 
 interface Person {
+  readonly key: number;
   readonly pipeline: SynthesisPipeline;
   readonly frame: SensorFrame;
   lastSeenT: number;
+  /** [3] mean of the tracked joints in the person's last frame, mm; NaN when none. */
+  readonly centre: Float64Array;
 }
 
 /**
@@ -48,6 +65,9 @@ export class PeopleSynthesis {
   private readonly options: Partial<PipelineOptions>;
   private config: Partial<SynthesisConfig>;
   private readonly people = new Map<number, Person>();
+  private nextKey = 1;
+  /** Id exchanges undone so far (two pipelines given back to their people). */
+  swaps = 0;
 
   constructor(database: SegmentDatabase, config: Partial<SynthesisConfig> = {}, options: Partial<PipelineOptions> = {}) {
     this.database = database;
@@ -80,20 +100,21 @@ export class PeopleSynthesis {
    * A user whose id is given twice in one frame is synthesized once (the first entry).
    */
   processFrame(users: readonly RecordedUser[], t: number): PeopleFrameResult {
-    const kept = nearestUsers(users, MAX_PEOPLE);
+    const kept = nearestUsers(users, MAX_PEOPLE).filter((user, index, list) => list.findIndex((other) => other.id === user.id) === index);
+    this.undoIdSwaps(kept);
     const results: PersonResult[] = [];
     const seen = new Set<number>();
     for (const user of kept) {
-      if (seen.has(user.id)) continue;
       seen.add(user.id);
       let person = this.people.get(user.id);
       if (person === undefined) {
-        person = { pipeline: new SynthesisPipeline(this.database, this.config, this.options), frame: createSensorFrame(), lastSeenT: t };
+        person = { key: this.nextKey++, pipeline: new SynthesisPipeline(this.database, this.config, this.options), frame: createSensorFrame(), lastSeenT: t, centre: new Float64Array(3).fill(Number.NaN) };
         this.people.set(user.id, person);
       }
       person.lastSeenT = t;
+      trackedCentre(user, person.centre);
       sensorFrameFromUser(user, person.frame);
-      results.push({ userId: user.id, frame: person.frame, output: person.pipeline.processFrame(person.frame, t) });
+      results.push({ userId: user.id, person: person.key, frame: person.frame, output: person.pipeline.processFrame(person.frame, t) });
     }
     for (const [id, person] of this.people) {
       // |Δt| also forgets people when time goes back (a replay that starts over).
@@ -106,4 +127,49 @@ export class PeopleSynthesis {
   reset(): void {
     this.people.clear();
   }
+
+  /**
+   * Gives the pipelines back to their people where the sensor exchanged two ids: for each pair
+   * of known ids in this frame, compares how far each skeleton moved from its own last place
+   * with how far it is from the other's (SWAP_COST_RATIO, SWAP_MIN_JUMP_MM).
+   */
+  private undoIdSwaps(users: readonly RecordedUser[]): void {
+    const now = users.map((user) => trackedCentre(user, new Float64Array(3)));
+    for (let a = 0; a < users.length; a++) {
+      for (let b = a + 1; b < users.length; b++) {
+        const pa = this.people.get(users[a].id);
+        const pb = this.people.get(users[b].id);
+        if (pa === undefined || pb === undefined || Number.isNaN(now[a][0]) || Number.isNaN(now[b][0]) || Number.isNaN(pa.centre[0]) || Number.isNaN(pb.centre[0])) continue;
+        const stay = distance(now[a], pa.centre) + distance(now[b], pb.centre);
+        const exchange = distance(now[a], pb.centre) + distance(now[b], pa.centre);
+        if (stay > SWAP_MIN_JUMP_MM && exchange < SWAP_COST_RATIO * stay) {
+          this.people.set(users[a].id, pb);
+          this.people.set(users[b].id, pa);
+          this.swaps++;
+        }
+      }
+    }
+  }
+}
+
+/** Writes the mean of a user's tracked joints (pc > 0), mm, into `out` (NaN when none); returns `out`. */
+function trackedCentre(user: RecordedUser, out: Float64Array): Float64Array {
+  let count = 0;
+  out.fill(0);
+  if (user.state === 'tracked') {
+    for (const joint of user.joints) {
+      if (joint === null || joint[3] <= 0) continue;
+      out[0] += joint[0];
+      out[1] += joint[1];
+      out[2] += joint[2];
+      count++;
+    }
+  }
+  if (count === 0) out.fill(Number.NaN);
+  else for (let c = 0; c < 3; c++) out[c] /= count;
+  return out;
+}
+
+function distance(a: Float64Array, b: Float64Array): number {
+  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
 }

@@ -75,6 +75,8 @@ export interface ReadyMessage {
 export interface PersonPose {
   /** The sensor's user id. */
   userId: number;
+  /** The person behind it, stable while tracked, also when the sensor exchanges two ids (PeopleSynthesis). */
+  person: number;
   /** [3] canonical root (hips) position, metres. */
   rootPosition: Float32Array;
   /** [B×4] canonical local rotations, x,y,z,w (CANONICAL_BONES order). */

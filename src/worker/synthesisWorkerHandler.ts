@@ -157,7 +157,7 @@ export class SynthesisWorkerHandler {
     const started = performance.now();
     const result = this.pipeline.processFrame(users, request.t);
     const transfer: Transferable[] = [];
-    const people = result.people.map(({ userId, frame, output }): PersonPose => {
+    const people = result.people.map(({ userId, person, frame, output }): PersonPose => {
       // Fresh buffers per reply: they are transferred to the main thread.
       const sensorPositions = new Float32Array(SENSOR_JOINT_COUNT * 3);
       for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
@@ -166,6 +166,7 @@ export class SynthesisWorkerHandler {
       }
       const pose: PersonPose = {
         userId,
+        person,
         rootPosition: Float32Array.from(output.rootPosition),
         rotations: new Float32Array(output.rotations.subarray(0, BONE_COUNT * 4)),
         boneSource: Uint8Array.from(output.boneSource),

@@ -16,7 +16,7 @@ function person(userId: number, dx = 0): PersonPose {
   for (let b = 0; b < BONE_COUNT; b++) rotations[b * 4 + 3] = 1;
   const rootPosition = Float32Array.from(REST_ROOT_POSITION);
   rootPosition[0] += dx;
-  return { userId, rootPosition, rotations, boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: new Uint8Array(15), segment: userId };
+  return { userId, person: userId, rootPosition, rotations, boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: new Uint8Array(15), segment: userId };
 }
 
 function pose(t: number, sentAt: number, people: PersonPose[] = [person(1)]): PoseMessage {

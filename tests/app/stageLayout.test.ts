@@ -28,12 +28,12 @@ describe('StageLayout', () => {
 
 describe('describePeople', () => {
   it('must list each person shown with their reliable joints and segment, and those left out', () => {
-    const a = new PersonView(4, 1);
-    const b = new PersonView(2, 0);
-    const hidden = new PersonView(9, 2);
+    const a = new PersonView(1, 4, 1);
+    const b = new PersonView(2, 2, 0);
+    const hidden = new PersonView(3, 9, 2);
     const rotations = new Float32Array(BONE_COUNT * 4);
     for (const [view, reliable, segment] of [[a, 10, 7], [b, 15, -1]] as const) {
-      view.accept({ userId: view.userId, rootPosition: new Float32Array([0, 1, 0]), rotations, boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: Uint8Array.from({ length: 15 }, (_, j) => (j < reliable ? 1 : 0)), segment }, { type: 'pose', id: 1, t: 0, receivedAt: 0, people: [], truncated: 0, workerMs: 0 }, 0);
+      view.accept({ userId: view.userId, person: view.person, rootPosition: new Float32Array([0, 1, 0]), rotations, boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: Uint8Array.from({ length: 15 }, (_, j) => (j < reliable ? 1 : 0)), segment }, { type: 'pose', id: 1, t: 0, receivedAt: 0, people: [], truncated: 0, workerMs: 0 }, 0);
       view.sample(0);
     }
     expect(describePeople([a, b, hidden], 1)).toBe('2: #2 15/15 sensed, segment –; #4 10/15 sensed, segment 7 (+1 farther away not shown)');

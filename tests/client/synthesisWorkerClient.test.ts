@@ -33,7 +33,7 @@ function pose(id: number): PoseMessage {
     id,
     t: id,
     receivedAt: 0,
-    people: [{ userId: 1, rootPosition: new Float32Array(3), rotations: new Float32Array(BONE_COUNT * 4), boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: new Uint8Array(15), segment: 3 }],
+    people: [{ userId: 1, person: 1, rootPosition: new Float32Array(3), rotations: new Float32Array(BONE_COUNT * 4), boneSource: new Uint8Array(BONE_COUNT), sensorPositions: new Float32Array(45), jointReliable: new Uint8Array(15), segment: 3 }],
     truncated: 0,
     workerMs: 1.5,
   };

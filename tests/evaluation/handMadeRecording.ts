@@ -10,7 +10,8 @@
  */
 import { mkdtempSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
+import { runEvaluationCommand } from '../../src/evaluation/evaluationCommand';
 import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
 
 type Joint = [number, number, number, number, number, number, number, number, number] | null;
@@ -73,4 +74,15 @@ export function handMadeTakeFrames(): string[] {
     lines.push(JSON.stringify({ t: (f * 1000) / 30, frame: f, users: [{ id: 1, state: 'tracked', joints }] }));
   }
   return lines;
+}
+
+/** The shipped segment database, for in-process eval runs. */
+export const SHIPPED_DATABASE = resolve(__dirname, '../../public/segments.bin');
+
+/** Runs `npm run eval` in-process on the shipped database; resolves with its exit code and output. */
+export async function evalCommand(args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
+  let stdout = '';
+  let stderr = '';
+  const code = await runEvaluationCommand(args, { stdout: (text) => (stdout += text), stderr: (text) => (stderr += text) }, { database: SHIPPED_DATABASE });
+  return { code, stdout, stderr };
 }

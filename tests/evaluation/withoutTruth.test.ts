@@ -1,21 +1,10 @@
-import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { EvaluationError } from '../../src/evaluation/EvaluationError';
 import { EvaluationRun } from '../../src/evaluation/evaluateRecording';
-import { runEvaluationCommand } from '../../src/evaluation/evaluationCommand';
 import { SENSOR_JOINTS } from '../../src/skeleton/sensorJoints';
 import { shippedDatabase } from '../synthesis/reliability/reliabilityTestKit';
-import { HEADER, handMadeFrames, handMadeTakeFrames, writeRecording } from './handMadeRecording';
+import { HEADER, handMadeFrames, handMadeTakeFrames, writeRecording, evalCommand } from './handMadeRecording';
 
-const database = resolve(__dirname, '../../public/segments.bin');
-
-/** Runs `npm run eval` in-process; resolves with its exit code and output. */
-async function evalCommand(args: string[]): Promise<{ code: number; stdout: string; stderr: string }> {
-  let stdout = '';
-  let stderr = '';
-  const code = await runEvaluationCommand(args, { stdout: (text) => (stdout += text), stderr: (text) => (stderr += text) }, { database });
-  return { code, stdout, stderr };
-}
 
 const TRUTH_FIELDS = ['mpjpe_mm', 'mpjpe_filled_mm', 'mpjpe_corrupt_mm', 'mpjpe_lower_mm', 'truth_jitter'] as const;
 const METRIC_FIELDS = [...TRUTH_FIELDS, 'jitter', 'detect', 'rejected_rate', 'ms_per_frame'];

@@ -41,6 +41,32 @@ describe('parseSimulateArgs', () => {
     for (const name of SENSOR_PROFILE_NAMES) expect(SIMULATE_USAGE).toContain(`  ${name}`);
   });
 
+  it('must take several people, a repeated --bvh and --cross, and leave them out for one person', () => {
+    const parsed = parseSimulateArgs([...base, '--people', '3', '--bvh', 'clips/14_25.bvh', '--cross']);
+    expect(parsed.kind === 'run' && parsed.command).toEqual({
+      bvh: '../shared/mocap/cmu/29_03.bvh',
+      moreBvh: ['clips/14_25.bvh'],
+      out: 'take.skel.jsonl',
+      sourceFps: undefined,
+      options: { scenario: 'mixed', seed: 7, startSeconds: undefined, durationSeconds: undefined, distanceMetres: undefined, rate: undefined, includeTruth: true, clipName: '29_03', people: 3, cross: true },
+    });
+    for (const args of [base, [...base, '--people', '1']]) {
+      const plain = parseSimulateArgs(args);
+      if (plain.kind !== 'run') throw new Error('expected a run command');
+      expect('moreBvh' in plain.command || 'people' in plain.command.options || 'cross' in plain.command.options).toBe(false);
+    }
+    expect(codeOf([...base, '--people', '0'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--people', '7'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--people', 'two'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--people', '2', '--people', '3'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--bvh', 'b.bvh'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--people', '2', '--bvh', 'b.bvh', '--bvh', 'c.bvh'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--cross'])).toBe('BAD_OPTION');
+    expect(codeOf([...base, '--people', '2', '--cross=yes'])).toBe('BAD_OPTION');
+    expect(SIMULATE_USAGE).toContain('--people N');
+    expect(SIMULATE_USAGE).toContain('--cross');
+  });
+
   it('must ask for the usage text with --help', () => {
     expect(parseSimulateArgs(['--help'])).toEqual({ kind: 'help' });
   });

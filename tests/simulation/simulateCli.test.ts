@@ -9,7 +9,8 @@ import { simulateFromBvh } from '../../src/simulation/simulateFromBvh';
 const root = resolve(__dirname, '../..');
 const tsx = resolve(root, 'node_modules/.bin/tsx');
 const walkClip = resolve(root, '../shared/mocap/cmu/16_15.bvh');
-const hasWalkClip = existsSync(walkClip);
+const teapotClip = resolve(root, '../shared/mocap/cmu/29_03.bvh');
+const hasWalkClip = existsSync(walkClip) && existsSync(teapotClip);
 const scratch = mkdtempSync(join(tmpdir(), 'simulate-cli-'));
 
 interface Run {
@@ -30,6 +31,8 @@ function simulate(args: string[]): Promise<Run> {
 
 const walkArgs = ['--bvh', walkClip, '--scenario', 'jumps', '--seed', '3', '--duration', '2', '--out', join(scratch, 'walk.skel.jsonl')];
 const webcamArgs = ['--bvh', walkClip, '--scenario', 'occlusion', '--profile', 'webcam', '--seed', '3', '--duration', '2', '--out', join(scratch, 'webcam.skel.jsonl')];
+const groupArgs = ['--bvh', walkClip, '--bvh', teapotClip, '--people', '2', '--cross', '--scenario', 'clean', '--seed', '3', '--duration', '2', '--out', join(scratch, 'group.skel.jsonl')];
+let group: Run;
 let missing: Run;
 let badSeed: Run;
 let walk: Run;
@@ -38,12 +41,13 @@ let badProfile: Run;
 
 // The runs start together: each tsx start-up takes a second or two.
 beforeAll(async () => {
-  [missing, badSeed, walk, webcam, badProfile] = await Promise.all([
+  [missing, badSeed, walk, webcam, badProfile, group] = await Promise.all([
     simulate(['--bvh', 'no/such/clip.bvh', '--scenario', 'clean', '--seed', '1', '--out', join(scratch, 'x.skel.jsonl')]),
     simulate(['--bvh', walkClip, '--scenario', 'clean', '--seed', 'abc', '--out', join(scratch, 'x.skel.jsonl')]),
     hasWalkClip ? simulate(walkArgs) : Promise.resolve({ status: null, lines: [] }),
     hasWalkClip ? simulate(webcamArgs) : Promise.resolve({ status: null, lines: [] }),
     simulate(['--bvh', walkClip, '--scenario', 'clean', '--profile', 'kinect3', '--seed', '1', '--out', join(scratch, 'x.skel.jsonl')]),
+    hasWalkClip ? simulate(groupArgs) : Promise.resolve({ status: null, lines: [] }),
   ]);
 }, 30_000);
 
@@ -74,6 +78,16 @@ describe('tools/simulate.ts', () => {
       expect(readFileSync(join(scratch, file), 'utf8')).toBe(text);
     }
     expect(readFileSync(join(scratch, 'webcam.skel.jsonl'), 'utf8')).toContain('(sensor profile webcam)');
+  });
+
+  it('must read every --bvh file of a group and write what simulateFromBvh makes of them', () => {
+    expect(hasWalkClip, 'the clips of ../shared/mocap/cmu are missing beside the repository').toBe(true);
+    expect(group.status).toBe(0);
+    const parsed = parseSimulateArgs(groupArgs);
+    if (parsed.kind !== 'run') throw new Error('expected a run command');
+    const { text } = simulateFromBvh(parsed.command, readFileSync(walkClip, 'utf8'), [readFileSync(teapotClip, 'utf8')]);
+    expect(readFileSync(join(scratch, 'group.skel.jsonl'), 'utf8')).toBe(text);
+    expect(text).toContain('"clip":"29_03"');
   });
 
   it('must exit with 2 and one line for an unknown sensor profile', () => {

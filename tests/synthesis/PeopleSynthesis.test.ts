@@ -7,6 +7,8 @@ import type { RecordedFrame, RecordedUser } from '../../src/recording/recordingT
 import { FORGET_AFTER_MS, MAX_PEOPLE, PeopleSynthesis } from '../../src/synthesis/PeopleSynthesis';
 import { createSensorFrame, sensorFrameFromUser } from '../../src/synthesis/sensorFrame';
 import { SynthesisPipeline } from '../../src/synthesis/SynthesisPipeline';
+import { importBvh } from '../../src/motion/bvhImport';
+import { simulateRecording } from '../../src/simulation/simulateRecording';
 
 const database = readSegmentDatabase(new Uint8Array(readFileSync(fileURLToPath(new URL('../../public/segments.bin', import.meta.url)))));
 const load = (name: string): RecordedFrame[] => parseRecordingText(readFileSync(fileURLToPath(new URL(`../fixtures/${name}`, import.meta.url)), 'utf8')).frames;
@@ -102,5 +104,52 @@ describe('PeopleSynthesis', () => {
     const result = people.processFrame([person(frames[45], 1, 0), person(frames[45], 2, 1200), person(frames[45], 3, -1200)], frames[45].t);
     for (const p of result.people) expect(p.output.jointReliable[8]).toBe(0); // the torso is never kept in privacy
     expect(() => people.configure({ k: 0 })).toThrow(RangeError);
+  });
+});
+
+describe('PeopleSynthesis on simulated people', () => {
+  const clip = (name: string) => importBvh(readFileSync(fileURLToPath(new URL(`../../../shared/mocap/cmu/${name}.bvh`, import.meta.url)), 'utf8'), { name }).clip;
+  const heldOut = [clip('29_03'), clip('14_25')];
+
+  const take = simulateRecording(heldOut, { scenario: 'clean', seed: 21, people: 2, cross: true, durationSeconds: 6, includeTruth: true });
+
+  /** Runs the take through PeopleSynthesis: per person (pipeline), the mean error against the truth of the entry it was given; and the hidden joints' verdicts. */
+  function run() {
+    const people = new PeopleSynthesis(database);
+    const error: Record<number, { sum: number; n: number }> = {};
+    let hidden = 0;
+    let hiddenRejected = 0;
+    for (const frame of take.frames) {
+      const users = frame.users.map(({ truth: _truth, ...user }) => user);
+      const result = people.processFrame(users, frame.t);
+      for (const p of result.people) {
+        const truth = frame.users.find((u) => u.id === p.userId)!.truth!;
+        const e = (error[p.person] ??= { sum: 0, n: 0 });
+        for (let j = 0; j < 15; j++) {
+          const [x, y, z] = truth.positions[j];
+          e.sum += Math.hypot(p.output.predictedPositions[j * 3] - x, p.output.predictedPositions[j * 3 + 1] - y, p.output.predictedPositions[j * 3 + 2] - z);
+          e.n++;
+          if (truth.corrupt.includes(j)) {
+            hidden++;
+            if (p.output.jointReliable[j] === 0) hiddenRejected++;
+          }
+        }
+      }
+    }
+    return { people, mean: Object.fromEntries(Object.entries(error).map(([person, e]) => [person, e.sum / e.n])), hidden, hiddenRejected };
+  }
+
+  it('must keep each pipeline with its person when the sensor exchanges the ids of two people who cross', () => {
+    const { people, mean } = run();
+    expect(people.swaps).toBe(1);
+    // Person 1 walks in front and is never hidden: under id 1 and then id 2, its pipeline stays on it.
+    // (Given the other person's skeleton at the exchange, it would jump by the half metre between them.)
+    expect(mean[1]).toBeLessThan(30);
+  });
+
+  it('must replace the joints of a person hidden behind another, not take them from the sensor', () => {
+    const { hidden, hiddenRejected } = run();
+    expect(hidden).toBeGreaterThan(50);
+    expect(hiddenRejected / hidden).toBeGreaterThan(0.9);
   });
 });
