@@ -63,8 +63,10 @@ describe('several people (browser)', () => {
     }
     await app.page.keyboard.press('s');
     await app.page.keyboard.press('o');
-    const line = await waitForValue(() => app.page.locator('#stat-people').textContent(), (text) => text !== null && text.startsWith('2: #'), 5000, 'the stats line about two people');
-    expect(line).toMatch(/^2: #\d+ \d+\/15 sensed, segment (\d+|–); #\d+ \d+\/15 sensed, segment (\d+|–)$/);
+    // A clean take: both people have every joint from the sensor (except for a moment when the replay starts over).
+    const line = await waitForValue(() => app.page.locator('#stat-people').textContent(), (text) => text !== null && /^2: #\d+ 15\/15 sensed, segment \d+; #\d+ 15\/15 sensed, segment \d+$/.test(text), 15_000, 'the stats line: two people, each with 15 of 15 joints from the sensor');
+    expect(line).toBeTruthy();
+    await app.page.keyboard.press('s');
     await app.page.waitForTimeout(300);
     await mkdir(SCREENSHOT_FOLDER, { recursive: true });
     await app.page.screenshot({ path: join(SCREENSHOT_FOLDER, 'two-people.png') });
