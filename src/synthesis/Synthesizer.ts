@@ -16,6 +16,7 @@ import { ConnectionSearch, type Connection } from './connectionSearch';
 import { decayOffset } from './inertialization';
 import { FootLock } from './footLock';
 import { LimbReach } from './limbReach';
+import { ARM_HOLD_BONES, ARM_HOLD_HALF_LIFE, holdWeight, ReliablePoseHold } from './reliablePoseHold';
 import { AIM_CHILD, AIM_JOINT, aimBone } from './sensedDirections';
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
@@ -55,6 +56,8 @@ const directionSwing = new Quaternion();
  *  - Otherwise the current segment plays forward, one stored frame per output frame.
  *  - Every switch of a bone's source (segment → segment, sensor ↔ segment) is inertialized: the
  *    output keeps its position and velocity and the offset decays with the configured half-life.
+ *  - A filled arm bone is pulled from the segment's rotation towards its last reliable one, the
+ *    pull halving every ARM_HOLD_HALF_LIFE (reliablePoseHold.ts).
  *  - Root: the sensed hips when reliable; otherwise the body is hung under the sensed neck
  *    (x, z) with its height from the segment over an estimated floor (privacy mode, and a seated
  *    user's avatar stands); planted feet of the segment are locked with two-bone IK.
@@ -84,6 +87,7 @@ export class Synthesizer {
   private readonly connection: ConnectionSearch;
   private readonly footLock = new FootLock();
   private readonly limbReach = new LimbReach(BONE_COUNT);
+  private readonly reliablePose = new ReliablePoseHold();
   private readonly fps: number;
   private segmentStop = 0;
   private lastFrame = -1;
@@ -163,6 +167,7 @@ export class Synthesizer {
     this.rootVelocity.fill(0);
     this.footLock.reset();
     this.limbReach.reset();
+    this.reliablePose.reset();
     for (let b = 0; b < BONE_COUNT; b++) {
       this.rotations.set([0, 0, 0, 1], b * 4);
       this.previousOutput.set([0, 0, 0, 1], b * 4);
@@ -272,6 +277,10 @@ export class Synthesizer {
         else multiplyInverseFirstFlat(this.world, parent * 4, observation.worldRotations, o, this.target, o);
       } else {
         copyQuaternionsFlat(this.databaseLocal, o, this.target, o, 1);
+        if (ARM_HOLD_BONES[b]) {
+          this.reliablePose.advance(b, dt);
+          this.reliablePose.pull(b, this.target, o, holdWeight(this.reliablePose.age[b], ARM_HOLD_HALF_LIFE));
+        }
       }
       const switched = key !== this.sourceKey[b] || (key !== SENSOR_KEY && !continuous);
       if (switched && this.steps > 0) {
@@ -282,9 +291,18 @@ export class Synthesizer {
         // Velocity of the new source over the last frame, when it has one.
         let hasTargetVelocity = false;
         if (key === SENSOR_KEY && this.sourceKey[b] === SENSOR_KEY) hasTargetVelocity = true;
-        if (key >= 0 && this.frame - 1 >= this.clipStartOf(this.frame)) {
+        const segmentHasPrevious = key >= 0 && this.frame - 1 >= this.clipStartOf(this.frame);
+        if (segmentHasPrevious) {
           this.frames.boneLocal(this.frame - 1, b, this.previousTarget, o);
           if (b === hips) removeHeading(this.previousTarget, o, databaseHeading - wantedHeading, this.previousTarget, o);
+          hasTargetVelocity = true;
+        }
+        if (key >= 0 && ARM_HOLD_BONES[b]) {
+          // The pull towards the last reliable pose moves the target as its weight fades: the
+          // previous target is made as this one was a frame ago (from this frame of the segment
+          // when it has none before), so that motion counts as the target's velocity.
+          if (!segmentHasPrevious) copyQuaternionsFlat(this.databaseLocal, o, this.previousTarget, o, 1);
+          this.reliablePose.pull(b, this.previousTarget, o, holdWeight(this.reliablePose.age[b] - dt, ARM_HOLD_HALF_LIFE));
           hasTargetVelocity = true;
         }
         // offset = log((exp(ω_out·dt)·out(t−1)) · target⁻¹)
@@ -308,6 +326,7 @@ export class Synthesizer {
       // Output = exp(offset) · target.
       scaledAxisToQuaternion(this.offsets, b * 3, s, 0);
       multiplyQuaternionsFlat(s, 0, this.target, o, this.rotations, o);
+      if (sensed[b] && ARM_HOLD_BONES[b]) this.reliablePose.remember(b, this.rotations, o);
       if (parent < 0) copyQuaternionsFlat(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
     }
@@ -421,7 +440,8 @@ export class Synthesizer {
       this.footLock.reset();
       return;
     }
-    this.footLock.apply(this.frames.contacts(this.frame), observation.boneSensed, this.rotations, this.rootPosition, proportions.offsets, dt, this.positions);
+    // The lock's stretch is measured against the segment's legs as played (footLock.ts).
+    this.footLock.apply(this.frames.contacts(this.frame), observation.boneSensed, this.rotations, this.rootPosition, proportions.offsets, dt, this.positions, this.databaseLocal);
   }
 
   /** Body-space output rotations, newest first, for the connection cost. */

@@ -24,6 +24,28 @@ const upperWorld = new Quaternion();
 const lowerWorld = new Quaternion();
 const footWorld = new Quaternion();
 const q = new Quaternion();
+const segmentAnkle = new Vector3();
+const chain = new Quaternion();
+const local = new Quaternion();
+const boneOffset = new Vector3();
+
+/**
+ * Where a leg's ankle is with the hips of `hipsSource` and the thigh and shin of `legSource`
+ * (both local rotations [B×4]; the hips are the root, so their local rotation is their world
+ * rotation), the hips joint at `rootPosition` and the bone `offsets` (metres). `upperBone`: the
+ * leg's thigh (its shin and foot follow it in the bone order). Writes the ankle into `out`.
+ */
+export function legAnkle(hipsSource: ArrayLike<number>, legSource: ArrayLike<number>, rootPosition: ArrayLike<number>, offsets: ArrayLike<number>, upperBone: number, out: Vector3): Vector3 {
+  const h = BONE_INDEX.hips * 4;
+  chain.set(hipsSource[h], hipsSource[h + 1], hipsSource[h + 2], hipsSource[h + 3]);
+  out.set(rootPosition[0], rootPosition[1], rootPosition[2]);
+  // hips → hip joint → knee → ankle: each bone's offset turned by its parent's world rotation.
+  for (let bone = upperBone; bone <= upperBone + 2; bone++) {
+    out.add(boneOffset.set(offsets[bone * 3], offsets[bone * 3 + 1], offsets[bone * 3 + 2]).applyQuaternion(chain));
+    if (bone < upperBone + 2) chain.multiply(local.set(legSource[bone * 4], legSource[bone * 4 + 1], legSource[bone * 4 + 2], legSource[bone * 4 + 3]));
+  }
+  return out;
+}
 
 /**
  * Foot contact + lock for legs that come from a segment: while the segment says a foot is
@@ -32,6 +54,13 @@ const q = new Quaternion();
  * out over LOCK_BLEND (smoothstep) and release past UNLOCK_RADIUS; a foot released that way is
  * not locked again until the segment lifts it, so an over-stretched leg slides back once instead
  * of stuttering between lock and release. The foot keeps its world orientation.
+ *
+ * The stretch is measured against where the segment's own leg puts the ankle, not the output's
+ * leg: after a segment switch the output is inertialized from the pose drawn last, locked legs
+ * included, so the output's ankle carries the lock with it. Measured against it, a lock never
+ * saw its stretch grow and never let go while the body was moved on (in privacy mode the root
+ * follows the sensed neck), and the legs tilted 15°–25° further than the segment's, the whole
+ * body leaning about the planted feet.
  */
 export class FootLock {
   private readonly locked = new Uint8Array(2);
@@ -56,9 +85,11 @@ export class FootLock {
 
   /**
    * Adjusts `rotations` (local, [B×4]) in place and recomputes `positions` ([B×3] world,
-   * metres) for the legs whose thigh is not sensed.
+   * metres) for the legs whose thigh is not sensed. `segmentRotations` ([B×4] local): the legs as
+   * the segment plays them, before inertialization; the lock's stretch is measured against the
+   * ankle they put under the output's hips (default: `rotations` themselves).
    */
-  apply(contacts: number, sensed: Uint8Array, rotations: Float32Array, rootPosition: Float32Array, offsets: Float32Array, dt: number, positions: Float32Array): void {
+  apply(contacts: number, sensed: Uint8Array, rotations: Float32Array, rootPosition: Float32Array, offsets: Float32Array, dt: number, positions: Float32Array, segmentRotations: ArrayLike<number> = rotations): void {
     let changed = false;
     forwardKinematics(rotations, rootPosition, offsets, positions, this.world);
     for (let i = 0; i < 2; i++) {
@@ -79,7 +110,8 @@ export class FootLock {
         else ankle.toArray(this.lockPosition as unknown as number[], i * 3);
       }
       goal.fromArray(this.lockPosition as unknown as number[], i * 3);
-      if (this.locked[i] && (!planted || ankle.distanceTo(goal) > UNLOCK_RADIUS)) {
+      legAnkle(rotations, segmentRotations, rootPosition, offsets, leg.upper, segmentAnkle);
+      if (this.locked[i] && (!planted || segmentAnkle.distanceTo(goal) > UNLOCK_RADIUS)) {
         this.locked[i] = 0;
         if (planted) this.waitForLift[i] = 1;
       }

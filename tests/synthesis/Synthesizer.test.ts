@@ -204,4 +204,71 @@ describe('Synthesizer', () => {
     // And the body did move: the hips swayed sideways over the planted feet (the neck went 8 cm).
     expect(hipsTravel).toBeGreaterThan(0.04);
   });
+
+  it('must not lean a standing body about its planted feet while the sensed upright person walks on (privacy mode)', () => {
+    // Every segment stands still with both feet planted; the sensed (upright) head and shoulders
+    // walk 0.6 m/s forward. The hips follow the neck, so a lock that is never let go tilts the
+    // legs further and further: the whole body leans about its ankles as if falling.
+    const standing = databaseFrom([restClip('stand', 120, [0, 1, 0])]);
+    const synthesizer = new Synthesizer(standing, { privacy: true });
+    const legTilts: number[] = [];
+    const trunkTilts: number[] = [];
+    for (let i = 0; i < 90; i++) {
+      run(synthesizer, sensorFrameOfPose(restPose(), [0, 1, -3 + (0.6 * i) / 30], 0, PRIVACY_KEEP), PRIVACY_KEEP);
+      const p = synthesizer.positions;
+      const at = (bone: number) => [p[bone * 3], p[bone * 3 + 1], p[bone * 3 + 2]];
+      const hips = at(BONE_INDEX.hips);
+      const ankles = at(BONE_INDEX.leftFoot).map((v, c) => (v + at(BONE_INDEX.rightFoot)[c]) / 2);
+      legTilts.push(tiltFromVertical(ankles, hips));
+      trunkTilts.push(tiltFromVertical(hips, at(BONE_INDEX.head)));
+    }
+    for (const tilt of trunkTilts) expect(tilt).toBeLessThan(5);
+    // A lock holds a foot until the segment's own leg is UNLOCK_RADIUS (0.25 m) from it, about
+    // 17° on a 0.84 m leg; then the foot slides back under the body for good. (Measured against
+    // the output's own leg, which the lock drags along, the legs tilted to 23° first.)
+    for (const tilt of legTilts) expect(tilt).toBeLessThan(18);
+    for (const tilt of legTilts.slice(60)) expect(tilt).toBeLessThan(5);
+  });
+
+  it('must keep a filled arm near its last reliable pose instead of raising it overhead with the segment', () => {
+    // The only segment holds the left arm up overhead; the sensor sees it lowered, the hand in
+    // front of the chest, then loses the elbow and hand (the sensed hand stays at the chest).
+    const overhead = restClip('arm up', 120, [0, 1, 0]);
+    for (let f = 0; f < overhead.frames; f++) overhead.rotations.set(axisAngle([0, 0, 1], 1.4), (f * BONE_COUNT + BONE_INDEX.leftUpperArm) * 4);
+    const synthesizer = new Synthesizer(databaseFrom([overhead]));
+    const pose = restPose();
+    pose.set(axisAngle([0, 0, 1], -1.2), BONE_INDEX.leftUpperArm * 4);
+    pose.set(axisAngle([0, 1, 0], 1.5), BONE_INDEX.leftLowerArm * 4);
+    const frame = sensorFrameOfPose(pose, [0, 1, -2.5]);
+    const withoutLeftArm = ALL.slice();
+    withoutLeftArm[SENSOR_INDEX.leftElbow] = 0;
+    withoutLeftArm[SENSOR_INDEX.leftHand] = 0;
+    const hand = () => Array.from(synthesizer.positions.subarray(BONE_INDEX.leftHand * 3, BONE_INDEX.leftHand * 3 + 3));
+    for (let i = 0; i < 30; i++) run(synthesizer, frame, ALL);
+    const lastReliable = hand();
+    const neckY = synthesizer.positions[BONE_INDEX.neck * 3 + 1];
+    expect(lastReliable[1]).toBeLessThan(neckY); // the reliable hand is at chest height
+    const filled: number[][] = [];
+    for (let i = 0; i < 45; i++) {
+      run(synthesizer, frame, withoutLeftArm);
+      filled.push(hand());
+    }
+    const headY = synthesizer.positions[BONE_INDEX.head * 3 + 1];
+    const distance = (a: number[], b: number[]) => Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+    // For 0.3 s the hand stays below the head, and for 0.2 s within 0.3 m of where it was last
+    // seen (the segment's arm alone, inertialized, is overhead and 0.54 m away by then).
+    for (const position of filled.slice(0, 9)) expect(position[1]).toBeLessThan(headY);
+    for (const position of filled.slice(0, 6)) expect(distance(position, lastReliable)).toBeLessThan(0.3);
+    // Then it goes over to the segment's arm as the pull of the last reliable pose fades, without a jump.
+    expect(filled[44][1]).toBeGreaterThan(headY);
+    const step = (i: number) => distance(filled[i], filled[i - 1]);
+    for (let i = 1; i < filled.length; i++) expect(step(i)).toBeLessThan(0.08);
+    for (let i = 2; i < filled.length; i++) expect(Math.abs(step(i) - step(i - 1))).toBeLessThan(0.02);
+  });
 });
+
+/** Angle of the line from `from` to `to` from the vertical, degrees. */
+function tiltFromVertical(from: number[], to: number[]): number {
+  const d = [to[0] - from[0], to[1] - from[1], to[2] - from[2]];
+  return (Math.acos(d[1] / Math.hypot(d[0], d[1], d[2])) * 180) / Math.PI;
+}

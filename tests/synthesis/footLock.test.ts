@@ -1,6 +1,8 @@
 import { describe, expect, it } from 'vitest';
+import { Vector3 } from 'three';
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../../src/skeleton/canonicalSkeleton';
-import { FootLock, LOCK_BLEND, UNLOCK_RADIUS } from '../../src/synthesis/footLock';
+import { forwardKinematics } from '../../src/skeleton/forwardKinematics';
+import { FootLock, legAnkle, LOCK_BLEND, UNLOCK_RADIUS } from '../../src/synthesis/footLock';
 import { axisAngle } from '../math/quaternionHelpers';
 
 const LEFT = 1;
@@ -58,5 +60,55 @@ describe('FootLock', () => {
     // A lift, then a new contact: locks again.
     const again = walk(new FootLock(), [...frames, 0, LEFT, LEFT], 2);
     expect(again.locked[again.locked.length - 1]).toBe(true);
+  });
+
+  it('must let a foot go once the segment\'s own leg is UNLOCK_RADIUS from it, though the output\'s leg carries the lock', () => {
+    // After a segment switch the synthesizer inertializes from the pose drawn last, locked legs
+    // included: here the output rotations are fed back unchanged from frame to frame, so the
+    // output's own ankle stays on the lock point however far the body walks (1 m/s).
+    const lock = new FootLock();
+    const segment = crouchRotations();
+    const output = crouchRotations();
+    const positions = new Float32Array(BONE_COUNT * 3);
+    const dt = 1 / 30;
+    let released = -1;
+    let largestTilt = 0;
+    for (let i = 0; i < 30; i++) {
+      const root = Float32Array.from([(1 * i) / 30, 0.95, 0]);
+      lock.apply(LEFT, NOTHING_SENSED, output, root, REST_OFFSETS, dt, positions, segment);
+      if (released < 0 && i > 0 && !lock.isLocked(0)) released = i;
+      const hip = BONE_INDEX.leftUpperLeg * 3;
+      const ankle = BONE_INDEX.leftFoot * 3;
+      const tilt = Math.atan2(Math.abs(positions[hip] - positions[ankle]), positions[hip + 1] - positions[ankle + 1]);
+      largestTilt = Math.max(largestTilt, (tilt * 180) / Math.PI);
+    }
+    // The segment's ankle walks with the body: it is UNLOCK_RADIUS from the lock point after 0.25 s.
+    expect(released).toBeGreaterThan(0);
+    expect(released).toBeLessThanOrEqual(Math.ceil(UNLOCK_RADIUS * 30) + 1);
+    // The leg never tilts much past asin(UNLOCK_RADIUS / leg length) ≈ 18°: no lean about the foot.
+    expect(largestTilt).toBeLessThan(22);
+  });
+
+  it('must not modify the segment rotations it measures against', () => {
+    const segment = crouchRotations();
+    const before = segment.slice();
+    const lock = new FootLock();
+    const rotations = crouchRotations();
+    for (let i = 0; i < 20; i++) lock.apply(LEFT, NOTHING_SENSED, rotations, Float32Array.from([i / 30, 0.95, 0]), REST_OFFSETS, 1 / 30, new Float32Array(BONE_COUNT * 3), segment);
+    expect(segment).toEqual(before);
+  });
+});
+
+describe('legAnkle', () => {
+  it('must put the ankle where forward kinematics puts it', () => {
+    const rotations = crouchRotations();
+    rotations.set(axisAngle([0, 1, 0.3], 0.7), BONE_INDEX.hips * 4);
+    const root = [0.2, 0.9, -1.5];
+    const positions = new Float32Array(BONE_COUNT * 3);
+    forwardKinematics(rotations, root, REST_OFFSETS, positions, new Float32Array(BONE_COUNT * 4));
+    for (const [upper, foot] of [[BONE_INDEX.leftUpperLeg, BONE_INDEX.leftFoot], [BONE_INDEX.rightUpperLeg, BONE_INDEX.rightFoot]]) {
+      const ankle = legAnkle(rotations, rotations, root, REST_OFFSETS, upper, new Vector3());
+      expect(ankle.distanceTo(new Vector3().fromArray(positions, foot * 3))).toBeLessThan(1e-6);
+    }
   });
 });
