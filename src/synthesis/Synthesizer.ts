@@ -1,8 +1,8 @@
 import { Quaternion, Vector3 } from 'three';
-import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
-import { forwardKinematics } from '../skeleton/forwardKinematics';
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
+import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKinematics';
 import { SENSABLE_BONE } from '../skeleton/sensorMapping';
-import { SENSOR_INDEX } from '../skeleton/sensorJoints';
+import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { headingOf, removeHeading } from '../math/heading';
 import { copyQuaternionsFlat, multiplyInverseFirstFlat, multiplyInverseSecondFlat, multiplyQuaternionsFlat, quaternionToScaledAxis, scaledAxisToQuaternion } from '../math/quaternionLog';
@@ -35,6 +35,10 @@ const FLOOR_FROM_FEET_RATE = 0.02;
 const ANKLE_HEIGHT = 0.08;
 /** Lowest hips height of a standing avatar, as a fraction of the standing hips height. */
 const STANDING_FRACTION = 0.95;
+/** Weight of one frame in the running mean of the sensed neck's height over the shoulders (≈ 3 s at 30 fps). */
+const NECK_SITE_RATE = 0.01;
+/** Every how many database frames the neck's height over the shoulders is measured at load. */
+const NECK_SITE_STRIDE = 8;
 const SENSOR_KEY = -2;
 const ORIGIN: readonly number[] = [0, 0, 0];
 const NO_KEY = -1;
@@ -97,6 +101,10 @@ export class Synthesizer {
   private outputHeading = 0;
   private filteredHeading = 0;
   private headingKnown = false;
+  private neckAboveShoulders = 0;
+  private neckSiteSamples = 0;
+  /** The NiTE2 neck site's mean height over the shoulder sites in the database's motion, canonical metres. */
+  private readonly databaseNeckAboveShoulders: number;
 
   private readonly candidates = new Int32Array(MAX_K);
   private readonly distances = new Float64Array(MAX_K);
@@ -134,6 +142,7 @@ export class Synthesizer {
     this.search = new SegmentSearch(database);
     this.connection = new ConnectionSearch(this.frames, CONNECTION_HISTORY);
     this.fps = database.fps;
+    this.databaseNeckAboveShoulders = meanNeckAboveShoulders(this.frames);
     this.config = { ...DEFAULT_SYNTHESIS_CONFIG };
     this.configure(config);
     this.reset();
@@ -159,6 +168,8 @@ export class Synthesizer {
     this.floorKnown = false;
     this.floorY = 0;
     this.headingKnown = false;
+    this.neckAboveShoulders = 0;
+    this.neckSiteSamples = 0;
     this.sourceKey.fill(NO_KEY);
     this.rootKey = NO_KEY;
     this.offsets.fill(0);
@@ -382,7 +393,7 @@ export class Synthesizer {
       // be: the highest such estimate seen lately (sitting lowers the neck, never raises it).
       const neckAboveRoot = this.positions[neckBone * 3 + 1];
       const standingRoot = REST_ROOT_POSITION[1] * scale;
-      const hung = observation.jointPositions[np + 1] - neckAboveRoot;
+      const hung = observation.jointPositions[np + 1] - this.neckSiteHeight(observation, reliable, scale) - neckAboveRoot;
       const floorSeen = hung - standingRoot;
       if (!this.floorKnown) {
         this.floorY = floorSeen;
@@ -419,6 +430,27 @@ export class Synthesizer {
     this.previousRoot.set(this.rootPosition);
     for (let c = 0; c < 3; c++) this.rootPosition[c] = root[c] + this.rootOffset[c];
     for (let b = 0; b < BONE_COUNT; b++) for (let c = 0; c < 3; c++) this.positions[b * 3 + c] += this.rootPosition[c];
+  }
+
+  /**
+   * How far the tracker's neck joint sits above the skeleton's neck joint, metres: the sensed
+   * neck's height over the sensed shoulders (a running mean, NECK_SITE_RATE per frame) less what
+   * the database's motion gives for NiTE2's neck site (meanNeckAboveShoulders). Trackers put their
+   * neck anywhere from the shoulder line (MediaPipe) to halfway up the neck (Azure, 5 cm above
+   * NiTE2's: docs/sensor-profiles.md), while they all put the shoulders at the shoulder joints.
+   * Hung from Azure's neck, the held-out privacy lower body was 8 cm too high (docs/evaluation.md).
+   */
+  private neckSiteHeight(observation: CanonicalObservation, reliable: Uint8Array, scale: number): number {
+    const left = SENSOR_INDEX.leftShoulder;
+    const right = SENSOR_INDEX.rightShoulder;
+    const p = observation.jointPositions;
+    if (reliable[left] && reliable[right]) {
+      const above = p[SENSOR_INDEX.neck * 3 + 1] - (p[left * 3 + 1] + p[right * 3 + 1]) / 2;
+      if (this.neckSiteSamples === 0) this.neckAboveShoulders = above;
+      else this.neckAboveShoulders += (above - this.neckAboveShoulders) * Math.max(NECK_SITE_RATE, 1 / (this.neckSiteSamples + 1));
+      this.neckSiteSamples++;
+    }
+    return this.neckSiteSamples > 0 ? this.neckAboveShoulders - this.databaseNeckAboveShoulders * scale : 0;
   }
 
   /** With the legs sensed the floor is under the feet. */
@@ -465,4 +497,27 @@ function drawnJoint(world: Float32Array, parent: number, offsets: Float32Array, 
   parentRotation.fromArray(world as unknown as number[], parent * 4);
   jointOffset.fromArray(offsets as unknown as number[], bone * 3).applyQuaternion(parentRotation);
   for (let c = 0; c < 3; c++) positions[bone * 3 + c] = positions[parent * 3 + c] + jointOffset.getComponent(c);
+}
+
+/**
+ * Mean height (canonical metres) of the NiTE2 neck site over the midpoint of the two shoulder
+ * sites in the database's frames (every NECK_SITE_STRIDE-th, canonical proportions): the
+ * mocap's clavicles lift the shoulders, so this is not the rest pose's 2 cm. Allocates (load time).
+ */
+function meanNeckAboveShoulders(frames: DatabaseFrames): number {
+  const local = new Float32Array(BONE_COUNT * 4);
+  const positions = new Float32Array(BONE_COUNT * 3);
+  const world = new Float32Array(BONE_COUNT * 4);
+  const joints = new Float32Array(SENSOR_JOINT_COUNT * 3);
+  const J = SENSOR_INDEX;
+  let sum = 0;
+  let count = 0;
+  for (let f = 0; f < frames.database.frames; f += NECK_SITE_STRIDE) {
+    frames.local(f, local);
+    forwardKinematics(local, ORIGIN, REST_OFFSETS, positions, world);
+    sensorJointPositions(positions, world, joints);
+    sum += joints[J.neck * 3 + 1] - (joints[J.leftShoulder * 3 + 1] + joints[J.rightShoulder * 3 + 1]) / 2;
+    count++;
+  }
+  return count > 0 ? sum / count : 0;
 }

@@ -66,6 +66,17 @@ MEASUREMENTS.forEach((measurement, m) => {
   });
   for (const bone of measurement.bones) BONE_MEASUREMENT[BI[bone]] = m;
 });
+/**
+ * [M] 1 for the measurements between the limb joints (shoulders, elbows, hips, knees, feet);
+ * 0 for those that end at a tracker's hand, neck, head or torso, which every tracker puts
+ * somewhere else (docs/sensor-profiles.md: MediaPipe's hand is the wrist, forearm 0.83–0.88 ×
+ * the canonical length; Azure's neck sits 5 cm up the neck, neck–head 0.64–0.71 ×). `scale` is
+ * the median of these when any is measured, of all otherwise. In privacy mode the median of all
+ * four measurements sensed there made the webcam's person 8 % smaller than NiTE2's (0.898
+ * against 0.975 on held-out clip 14_25, seed 2071), so its synthesized legs were short and its
+ * lower body 10 cm too high; with the upper arms and shoulders alone every profile gives 0.975.
+ */
+const SITE_FREE = Uint8Array.from(MEASUREMENTS, (m) => (m.name === 'upperArm' || m.name === 'shoulderWidth' || m.name === 'thigh' || m.name === 'shin' || m.name === 'hipWidth' ? 1 : 0));
 /** Canonical length (m) of each measurement: its first joint pair on the rest pose, sensor sites included. */
 const CANONICAL_LENGTH = Float64Array.from({ length: MEASUREMENT_COUNT }, (_, m) => restDistance(PAIR_JOINTS[m * 4], PAIR_JOINTS[m * 4 + 1]));
 
@@ -154,7 +165,8 @@ export class BodyProportions {
   /** Median ratio → scale; then every bone's offset from its measurement or the scale. */
   private recompute(): void {
     let n = 0;
-    for (let m = 0; m < MEASUREMENT_COUNT; m++) if (this.measured[m] === 1) this.sortScratch[n++] = this.ratios[m];
+    for (let m = 0; m < MEASUREMENT_COUNT; m++) if (this.measured[m] === 1 && SITE_FREE[m] === 1) this.sortScratch[n++] = this.ratios[m];
+    if (n === 0) for (let m = 0; m < MEASUREMENT_COUNT; m++) if (this.measured[m] === 1) this.sortScratch[n++] = this.ratios[m];
     // The first n entries of the scratch are sorted in place (no subarray view: nothing is allocated).
     if (n > 0) this.scale = medianInPlace(this.sortScratch, n);
     for (let bone = 0; bone < BONE_COUNT; bone++) {

@@ -205,6 +205,23 @@ describe('Synthesizer', () => {
     expect(hipsTravel).toBeGreaterThan(0.04);
   });
 
+  it('must hang the body by the shoulders, not by a tracker neck that sits higher up the neck (privacy mode)', () => {
+    // The same standing person twice; the second tracker reports its neck 5 cm higher (as Azure
+    // does). The body must stand at the same height: the neck's site is measured against the
+    // shoulders, which every tracker puts at the shoulder joints.
+    const hipsHeights: number[] = [];
+    for (const neckRaise of [0, 0.05]) {
+      const synthesizer = new Synthesizer(databaseFrom([restClip('stand', 120, [0, 1, 0])]), { privacy: true });
+      for (let i = 0; i < 60; i++) {
+        const frame = sensorFrameOfPose(restPose(), [0, 1, -2.5], 0, PRIVACY_KEEP);
+        frame.positions[SENSOR_INDEX.neck * 3 + 1] += neckRaise * 1000;
+        run(synthesizer, frame, PRIVACY_KEEP);
+      }
+      hipsHeights.push(synthesizer.rootPosition[1]);
+    }
+    expect(Math.abs(hipsHeights[1] - hipsHeights[0])).toBeLessThan(0.005);
+  });
+
   it('must not lean a standing body about its planted feet while the sensed upright person walks on (privacy mode)', () => {
     // Every segment stands still with both feet planted; the sensed (upright) head and shoulders
     // walk 0.6 m/s forward. The hips follow the neck, so a lock that is never let go tilts the

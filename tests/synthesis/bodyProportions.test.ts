@@ -57,6 +57,22 @@ describe('BodyProportions', () => {
     expect(Math.abs(proportions.offsets[thigh * 3 + 1] - REST_OFFSETS[thigh * 3 + 1] * 1.07)).toBeLessThan(0.01);
   });
 
+  it('must take the scale from the shoulders and upper arms, not from a tracker hand at the wrist (privacy mode)', () => {
+    // MediaPipe's hand is the wrist: the forearm measures 0.83 × canonical. With only the
+    // privacy joints, the median of all measurements made such a person 8 % small.
+    const proportions = new BodyProportions();
+    const joints = personJoints(1.05);
+    for (const [elbow, hand] of [[SENSOR_INDEX.leftElbow, SENSOR_INDEX.leftHand], [SENSOR_INDEX.rightElbow, SENSOR_INDEX.rightHand]]) {
+      for (let c = 0; c < 3; c++) joints[hand * 3 + c] = joints[elbow * 3 + c] + (joints[hand * 3 + c] - joints[elbow * 3 + c]) * 0.8;
+    }
+    const reliable = Uint8Array.from(PRIVACY_KEEP);
+    for (let frame = 0; frame < WARM_UP_SAMPLES * 2; frame++) proportions.update(joints, reliable);
+    expect(proportions.scale).toBeCloseTo(1.05, 3);
+    // The forearm itself keeps its own measurement.
+    const forearm = BONE_INDEX.leftHand;
+    expect(proportions.offsets[forearm * 3] / REST_OFFSETS[forearm * 3]).toBeCloseTo(1.05 * 0.8, 2);
+  });
+
   it('must keep canonical offsets until a measurement has warmed up', () => {
     const proportions = new BodyProportions();
     const joints = personJoints(1.1);
