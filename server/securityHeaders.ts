@@ -1,6 +1,7 @@
 /**
  * The headers every HTTP response of the bridge carries. The Content-Security-Policy lets the
- * page run only the app's own scripts and worker (no inline script, no eval), talk only to its
+ * page run only the app's own scripts and worker (no inline script, no eval; WebAssembly for the
+ * camera source's pose estimator), talk only to its
  * own origin and its own WebSocket, and load avatars only from its own origin or from a file
  * the user picked or dropped (blob:, data:). Sources given with `--allow-connect` (another
  * bridge for ?server=, a server holding avatars for ?avatar=) are added to connect-src and
@@ -25,11 +26,14 @@ export function contentSecurityPolicy(host: string, extraSources: readonly strin
   const extra = extraSources.length === 0 ? '' : ` ${extraSources.join(' ')}`;
   return [
     "default-src 'none'",
-    "script-src 'self'",
+    // The camera source's pose estimator compiles its own WebAssembly (no eval of scripts).
+    "script-src 'self' 'wasm-unsafe-eval'",
     "worker-src 'self'",
     // 'self' covers ws: on the same host in current browsers; naming it keeps older ones working.
     `connect-src 'self' ws://${host} wss://${host} blob: data:${extra}`,
     `img-src 'self' blob: data:${extra}`,
+    // ?source=video plays a file from here (or an --allow-connect origin); a camera is a stream, not a URL.
+    `media-src 'self' blob:${extra}`,
     "style-src 'self'",
     "font-src 'self'",
     "manifest-src 'self'",

@@ -19,6 +19,9 @@ import { FIRST_POSE_GRACE_MS } from './app/startupTiming';
 import { StatusPill } from './app/statusPill';
 import { DEFAULT_AVATAR_URL, parseAppOptions } from './app/urlOptions';
 import { CrowdNotice, UserSelection } from './app/userFilter';
+import { startPageSource } from './app/pageSource';
+import { SourceControls } from './app/sourceControls';
+import type { RecordedFrame } from './recording/recordingTypes';
 
 // Wiring only: bridge connection → synthesis worker → render loop, and the controls around them.
 // This module is small and starts the worker, the socket and the avatar's download at once; the
@@ -44,6 +47,15 @@ setTimeout(showControls, FIRST_POSE_GRACE_MS);
 // downloads and reads the database itself, the socket connects and the avatar downloads
 // while the renderer's code is fetched and compiled.
 const stats = new FrameStats();
+/** Callers waiting for the next worker pose to be applied (a source in the page paces itself by it). */
+const poseWaiters: (() => void)[] = [];
+/** Longest wait for a pose, ms: a frame the worker drops or fails must not stall the source. */
+const POSE_WAIT_MS = 150;
+const nextPose = (): Promise<void> =>
+  new Promise((resolve) => {
+    poseWaiters.push(resolve);
+    setTimeout(resolve, POSE_WAIT_MS);
+  });
 let loop: RenderLoop | null = null;
 let workerStatus: DebugState['worker'] = 'starting';
 const worker = new SynthesisWorkerClient(createSynthesisWorker(), {
@@ -55,6 +67,7 @@ const worker = new SynthesisWorkerClient(createSynthesisWorker(), {
   onPose: (pose, arrivedAt) => {
     markMilestone('first-pose');
     loop?.acceptPose(pose, arrivedAt);
+    for (const resolve of poseWaiters.splice(0)) resolve();
   },
   onError: (failure) => {
     if (failure.fatal) workerStatus = 'failed';
@@ -65,7 +78,17 @@ const avatarDownloadAbort = new AbortController();
 const avatarDownload = startAvatarDownload(options.avatar ?? DEFAULT_AVATAR_URL, location.href, avatarDownloadAbort.signal);
 
 const users = new UserSelection(options.user);
+const sourceControls = new SourceControls(options.source, messages);
 const crowd = new CrowdNotice(messages);
+/** Every source's frames (bridge, camera, video) take this one way to the worker. */
+const acceptFrame = (frame: RecordedFrame, receivedAt: number, sentAt?: number): void => {
+  markMilestone('first-frame');
+  const selected = users.select(frame.users);
+  crowd.note(selected.truncated);
+  const sent = selected.users.map((user) => privacy.prepareUser(user));
+  sourceControls.note({ t: frame.t, frame: frame.frame, users: sent });
+  worker.sendFrame(frame.t, sent, receivedAt, sentAt);
+};
 const socketUrl = resolveSocketUrl(options.server, options.room, location.href);
 const statusPill = new StatusPill(() => connection.retryNow());
 const indicator = new PrivacyIndicator();
@@ -78,12 +101,7 @@ const connection = new BridgeConnection(socketUrl, browserConnectionEnvironment(
     if (state.kind === 'disconnected' || state.kind === 'failed') privacy.disconnected();
     if (state.kind === 'disconnected' || state.kind === 'failed' || state.kind === 'no-frames') showControls();
   },
-  onFrame: (message, receivedAt) => {
-    markMilestone('first-frame');
-    const selected = users.select(message.frame.users);
-    crowd.note(selected.truncated);
-    worker.sendFrame(message.frame.t, selected.users.map((user) => privacy.prepareUser(user)), receivedAt, message.sentAt);
-  },
+  onFrame: (message, receivedAt) => acceptFrame(message.frame, receivedAt, message.sentAt),
   onHello: (hello) => {
     markMilestone('socket-hello');
     privacy.bridgeHello(hello.privacy, hello.mayConfigure);
@@ -102,12 +120,15 @@ const privacy = new PrivacyMode(store, {
   report: (message) => messages.show(message),
 });
 worker.init(new URL(SEGMENT_DATABASE_URL, document.baseURI).href, { privacy: privacy.effective });
-connection.start();
+// A source in the page (?source=camera|video) replaces the bridge's frames.
+const pageSource = options.source.kind === 'bridge' ? null : startPageSource(options.source, options, { acceptFrame, statusPill, messages, showControls, nextPose });
+if (pageSource === null) connection.start();
 
 /** Nothing can be drawn: stop driving the page and show the controls (and the message). */
 const giveUp = (): void => {
   showControls();
   connection.stop();
+  pageSource?.stop();
   worker.dispose();
   avatarDownloadAbort.abort();
 };
@@ -127,6 +148,7 @@ if (view !== null) {
 
 window.addEventListener('pagehide', () => {
   connection.stop();
+  pageSource?.stop();
   worker.dispose();
   loop?.stop();
 });

@@ -1,15 +1,14 @@
-import { spawnSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { mkdtemp, rm } from 'node:fs/promises';
-import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
-import { dirname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import { chromium } from 'playwright-core';
 import { startBridge } from '../server/bridge';
 import { createReplaySource } from '../server/sources/ReplaySource';
 import type { HotenDebugHook } from '../src/app/debugHook';
 import { percentileOf } from '../src/app/latencySamples';
+import { buildApp } from './appBuild';
 import { REPO_ROOT } from './repoPaths';
 
 /**
@@ -60,13 +59,6 @@ interface BenchResult {
   sensor_to_pose_ms: { p50: number; p99: number };
 }
 
-function buildApp(outDir: string): void {
-  const viteBin = join(dirname(createRequire(import.meta.url).resolve('vite/package.json')), 'bin', 'vite.js');
-  log(`building the app into ${outDir} ...`);
-  const result = spawnSync(process.execPath, [viteBin, 'build', '--outDir', outDir, '--emptyOutDir', '--logLevel', 'error'], { cwd: REPO_ROOT, stdio: ['ignore', process.stderr, process.stderr] });
-  if (result.error !== undefined) throw new Error(`vite could not be run: ${result.error.message}`);
-  if (result.status !== 0) throw new Error(`vite build failed (exit ${result.status}); see the output above`);
-}
 
 const round = (value: number, digits = 2): number => Number(value.toFixed(digits));
 
@@ -175,7 +167,7 @@ async function main(): Promise<void> {
   let cleanup: (() => Promise<void>)[] = [];
   if (temporary !== null) cleanup.push(async () => rm(temporary, { recursive: true, force: true }));
   try {
-    if (temporary !== null) buildApp(staticRoot);
+    if (temporary !== null) buildApp(staticRoot, log);
     const bridge = await startBridge({ port: 0, staticRoot, source: createReplaySource(join(REPO_ROOT, FIXTURE), { loop: true }), log: (line) => log(`bridge: ${line}`) });
     cleanup = [() => bridge.close(), ...cleanup];
     log(`bridge on ${bridge.url}, replaying ${FIXTURE}; ${runs} run(s) of ${seconds} s, each in a new browser with a new profile`);

@@ -8,6 +8,14 @@ export const MAX_BLEND_GAP_MS = 250;
 export const MAX_LEAD = 1;
 
 /**
+ * Poses further apart than MAX_BLEND_GAP_MS but at most this far (ms) come from a slow source
+ * (the camera source's estimator: 1–2 poses a second without a GPU): carrying such a step on
+ * for a whole interval would overshoot by a second's motion, so the display eases from the pose
+ * on screen to the newest over the interval instead (one interval late, but smooth).
+ */
+export const MAX_EASE_GAP_MS = 1500;
+
+/**
  * Turns worker poses (~30 Hz, arriving with jitter) into a pose for every display frame
  * (60 Hz) without holding the newest pose back: a pose is shown as it is the moment it
  * arrives, and the display frames until the next one continue its motion, the step from the
@@ -33,6 +41,8 @@ export class PoseInterpolator {
   private arrivedAt = 0;
   /** Sensor time from the previous pose to the newest, ms (0: no motion to continue). */
   private stepMs = 0;
+  /** 'carry': continue the last step past the newest pose; 'ease': move from the pose shown at arrival to the newest. */
+  private mode: 'carry' | 'ease' = 'carry';
 
   /** True once a pose was pushed. */
   get hasPose(): boolean {
@@ -53,9 +63,18 @@ export class PoseInterpolator {
    */
   push(rootPosition: ArrayLike<number>, rotations: ArrayLike<number>, t: number, arrivedAt: number): void {
     const gap = t - this.latestT;
-    this.stepMs = this.count > 0 && gap > 0 && gap <= MAX_BLEND_GAP_MS ? gap : 0;
-    this.previousRoot.set(this.latestRoot);
-    this.previousRotations.set(this.latestRotations);
+    const continuous = this.count > 0 && gap > 0;
+    if (continuous && gap > MAX_BLEND_GAP_MS && gap <= MAX_EASE_GAP_MS) {
+      // The pose on screen now is where the ease starts.
+      this.sample(arrivedAt, this.previousRoot, this.previousRotations);
+      this.mode = 'ease';
+      this.stepMs = gap;
+    } else {
+      this.previousRoot.set(this.latestRoot);
+      this.previousRotations.set(this.latestRotations);
+      this.mode = 'carry';
+      this.stepMs = continuous && gap <= MAX_BLEND_GAP_MS ? gap : 0;
+    }
     copy(rootPosition, this.latestRoot, 3);
     copy(rotations, this.latestRotations, BONE_COUNT * 4);
     this.latestT = t;
@@ -70,6 +89,12 @@ export class PoseInterpolator {
    */
   sample(now: number, outRoot: Float32Array, outRotations: Float32Array): boolean {
     if (this.count === 0) return false;
+    if (this.mode === 'ease' && this.stepMs > 0) {
+      const u = Math.min(1, Math.max(0, (now - this.arrivedAt) / this.stepMs));
+      for (let c = 0; c < 3; c++) outRoot[c] = this.previousRoot[c] + (this.latestRoot[c] - this.previousRoot[c]) * u;
+      for (let b = 0; b < BONE_COUNT; b++) Quaternion.slerpFlat(outRotations as unknown as number[], b * 4, this.previousRotations as unknown as number[], b * 4, this.latestRotations as unknown as number[], b * 4, u);
+      return true;
+    }
     const lead = this.lead(now);
     if (lead === 0) {
       outRoot.set(this.latestRoot);
@@ -87,7 +112,7 @@ export class PoseInterpolator {
 
   /** How far past the newest pose the display is at `now`, in steps of the last sensor interval: 0 … MAX_LEAD. */
   lead(now: number): number {
-    if (this.count === 0 || this.stepMs <= 0) return 0;
+    if (this.count === 0 || this.stepMs <= 0 || this.mode === 'ease') return 0;
     const lead = (now - this.arrivedAt) / this.stepMs;
     return lead <= 0 ? 0 : lead >= MAX_LEAD ? MAX_LEAD : lead;
   }

@@ -82,6 +82,9 @@ export class RenderLoop {
   /** The avatar instance each slot's person was last shown with (a new one fades in). */
   private readonly shownAvatar: (Avatar | null)[] = new Array<Avatar | null>(MAX_PEOPLE).fill(null);
   private readonly from = new Float64Array(2);
+  /** Shortest time between two drawn frames, ms (0: every display frame). */
+  private frameIntervalMs = 0;
+  private lastDrawnAt = Number.NEGATIVE_INFINITY;
   private readonly tick = (): void => this.frame();
 
   constructor(scene: AvatarScene, avatars: AvatarSource, overlay: SkeletonOverlay, legend: OverlayLegend, stats: FrameStats, privacy: PrivacySource = NO_PRIVACY, extras: PeopleStage | null = null) {
@@ -171,6 +174,15 @@ export class RenderLoop {
   resetPose(): void {
     for (const view of this.people) view.reset();
     this.nobody.reset();
+  }
+
+  /**
+   * Draws at most one frame per `ms` (0: every display frame). A pose estimator in the page
+   * shares the main thread with the renderer; where the renderer is the CPU (a software
+   * renderer), fewer frames leave it the time.
+   */
+  setFrameInterval(ms: number): void {
+    this.frameIntervalMs = Math.max(0, ms);
   }
 
   start(): void {
@@ -280,6 +292,9 @@ export class RenderLoop {
   private frame(): void {
     this.handle = requestAnimationFrame(this.tick);
     const now = performance.now();
+    // (1 ms of slack: display frames do not come exactly on time.)
+    if (now - this.lastDrawnAt < this.frameIntervalMs - 1) return;
+    this.lastDrawnAt = now;
     const dt = this.lastFrameAt === null ? 0 : (now - this.lastFrameAt) / 1000;
     this.lastFrameAt = now;
     this.fadePeople(now, dt);

@@ -23,6 +23,9 @@ import { StatsPanel } from './statsPanel';
 import type { AppOptions } from './urlOptions';
 import { bindViewSettings } from './viewSettings';
 
+/** Shortest time between drawn frames while a source in the page runs on a software renderer, ms. */
+const PAGE_SOURCE_FRAME_INTERVAL_MS = 100;
+
 /** Longest wait for the worker to start before the avatar and the shaders, ms (it takes ~0.1 s). */
 const WORKER_START_WAIT_MS = 500;
 
@@ -72,6 +75,8 @@ export function startView(context: ViewContext): RenderLoop | null {
   const people = new PeopleAvatars(scene, avatars, () => new SkeletonOverlay(), report);
   const renderLoop: RenderLoop = new RenderLoop(scene, avatars, overlay, legend, stats, privacy, people);
 
+  // A pose estimator in the page shares this thread; on a CPU renderer 10 frames a second leave it the time.
+  if (options.source.kind !== 'bridge' && scene.quality === 'low') renderLoop.setFrameInterval(PAGE_SOURCE_FRAME_INTERVAL_MS);
   const statsPanel = new StatsPanel(() => stats.snapshot(), () => describePeople(renderLoop.people, renderLoop.truncated));
   const loadFile = (file: File): void => void avatars.load(file, file.name);
   new ControlBar(store, loadFile);

@@ -33,6 +33,16 @@ export class StatusPill {
     }
   }
 
+  /** A source in the page (camera, video) instead of the bridge: its own line and dot. */
+  showSource(kind: 'starting' | 'live' | 'failed', text: string): void {
+    if (this.timer !== null) window.clearInterval(this.timer);
+    this.timer = null;
+    this.root.dataset.kind = kind === 'starting' ? 'connecting' : kind;
+    this.retry.hidden = true;
+    this.root.title = text;
+    setText(this.text, text);
+  }
+
   private redraw(): void {
     setText(this.text, describeConnectionState(this.state, performance.now()));
   }

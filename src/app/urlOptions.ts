@@ -2,6 +2,7 @@ import { type BackgroundSpec, parseBackground } from '../render/backgroundSpec';
 import type { Framing } from '../render/cameraFraming';
 import { parseQuality, type QualityRequest } from '../render/renderQuality';
 import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';
+import { DEFAULT_HORIZONTAL_FOV_DEGREES } from '../camera/landmarkMapping';
 
 /**
  * The page's URL options (`location.search`), parsed once at start. Pure: no DOM.
@@ -18,6 +19,11 @@ import { DEFAULT_ROOM, isValidRoomName } from '../protocol/protocolLimits';
  *   quality=auto|high|low      render quality tier (src/render/renderQuality.ts)
  *   user=ID|nearest            show one person only: the sensor's user ID, or whoever is
  *                              nearest the sensor (default: everyone, up to six)
+ *   source=bridge|camera|video the skeleton's source: the bridge (default), this computer's
+ *                              camera, or a video file (url=) through pose estimation in the page
+ *   url=URL                    the video of source=video
+ *   fov=DEGREES                the camera's horizontal field of view (source=camera|video), 30–120
+ *   model=0|1                  the pose estimator's model: 0 lite (default, fastest), 1 full
  *
  * A bad value never stops the page: the default is used and a warning says what is accepted.
  */
@@ -37,12 +43,21 @@ export interface AppOptions {
   readonly quality: QualityRequest;
   /** Whom to show: every person, one user id, or the person nearest the sensor. */
   readonly user: UserFilter;
+  /** Where the skeleton comes from. */
+  readonly source: SkeletonSourceOption;
+  /** Horizontal field of view of the camera or video, degrees. */
+  readonly fov: number;
+  /** The pose estimator's model complexity. */
+  readonly model: 0 | 1;
   /** One sentence per ignored value, for the message area. */
   readonly warnings: readonly string[];
 }
 
 /** `?user=`: everyone (the default), one sensor user id, or the nearest person. */
 export type UserFilter = { readonly kind: 'all' } | { readonly kind: 'id'; readonly id: number } | { readonly kind: 'nearest' };
+
+/** `?source=`: the bridge (default), the camera, or a video file. */
+export type SkeletonSourceOption = { readonly kind: 'bridge' } | { readonly kind: 'camera' } | { readonly kind: 'video'; readonly url: string };
 
 /** The avatar shipped in public/, resolved against the page's base URL. */
 export const DEFAULT_AVATAR_URL = 'avatar.glb';
@@ -109,6 +124,31 @@ function readUser(params: URLSearchParams, warnings: string[]): UserFilter {
   return { kind: 'all' };
 }
 
+function readSource(params: URLSearchParams, warnings: string[]): SkeletonSourceOption {
+  const raw = params.get('source');
+  if (raw === null || raw.trim() === '') return { kind: 'bridge' };
+  const value = raw.trim().toLowerCase();
+  if (value === 'bridge') return { kind: 'bridge' };
+  if (value === 'camera') return { kind: 'camera' };
+  if (value === 'video') {
+    const url = params.get('url')?.trim() ?? '';
+    if (url !== '') return { kind: 'video', url };
+    warnings.push('Ignored source=video: give the video as url=, e.g. source=video&url=clip.mp4. Showing the bridge.');
+    return { kind: 'bridge' };
+  }
+  warnings.push(`Ignored source=${raw}: use source=bridge, source=camera or source=video&url=FILE.mp4.`);
+  return { kind: 'bridge' };
+}
+
+function readNumber(params: URLSearchParams, name: string, fallback: number, min: number, max: number, warnings: string[]): number {
+  const raw = params.get(name);
+  if (raw === null || raw.trim() === '') return fallback;
+  const value = Number(raw);
+  if (Number.isFinite(value) && value >= min && value <= max) return value;
+  warnings.push(`Ignored ${name}=${raw}: use a number from ${min} to ${max}.`);
+  return fallback;
+}
+
 function readAvatar(params: URLSearchParams): string | null {
   const raw = params.get('avatar');
   return raw === null || raw.trim() === '' ? null : raw.trim();
@@ -135,6 +175,9 @@ export function parseAppOptions(search: string): AppOptions {
     stats: readFlag(params, 'stats', false, warnings),
     quality: quality.quality,
     user: readUser(params, warnings),
+    source: readSource(params, warnings),
+    fov: readNumber(params, 'fov', DEFAULT_HORIZONTAL_FOV_DEGREES, 30, 120, warnings),
+    model: readNumber(params, 'model', 0, 0, 1, warnings) >= 0.5 ? 1 : 0,
     warnings,
   };
 }

@@ -11,8 +11,13 @@ export interface SynthesisConfig {
 /** Defaults. The half-life was chosen with npm run eval:heldout (docs/evaluation.md, "Tuning"). */
 export const DEFAULT_SYNTHESIS_CONFIG: Readonly<SynthesisConfig> = Object.freeze({ privacy: false, k: 10, halfLife: 0.15 });
 
-/** Longest frame interval still treated as continuous motion, seconds; a longer gap counts as one frame. */
-export const MAX_DT = 0.5;
+/**
+ * Longest frame interval still treated as continuous motion, seconds; a longer gap counts as
+ * one frame. A sensor runs at 30 fps, but the camera source's pose estimator delivers 1–2
+ * poses a second on a computer without a GPU: its frames are 0.5–1 s apart and are real
+ * motion, which the cues and the segment playback must take at their real interval.
+ */
+export const MAX_DT = 1.5;
 
 /** Largest K: the Synthesizer's candidate buffers hold this many segments. */
 export const MAX_K = 64;

@@ -1,6 +1,6 @@
 import { Quaternion, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
-import { MAX_BLEND_GAP_MS, MAX_LEAD, PoseInterpolator } from '../../src/app/poseInterpolator';
+import { MAX_BLEND_GAP_MS, MAX_EASE_GAP_MS, MAX_LEAD, PoseInterpolator } from '../../src/app/poseInterpolator';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 
 function pose(angle: number, x: number): { root: Float32Array; rotations: Float32Array } {
@@ -106,10 +106,33 @@ describe('PoseInterpolator', () => {
     const a = pose(0, 0);
     const b = pose(0, 1);
     interpolator.push(a.root, a.rotations, 0, 0);
-    interpolator.push(b.root, b.rotations, MAX_BLEND_GAP_MS + 1, 300);
+    interpolator.push(b.root, b.rotations, MAX_EASE_GAP_MS + 1, 300);
     interpolator.sample(320, root, rotations);
     expect(root[0]).toBe(1);
     expect(interpolator.lead(320)).toBe(0);
+  });
+
+  it('must ease from the pose on screen to the newest over the interval of a slow source (a camera at 2 poses/s)', () => {
+    const interpolator = new PoseInterpolator();
+    const a = pose(0, 0);
+    const b = pose(Math.PI / 2, 1);
+    const c = pose(Math.PI / 2, 2);
+    interpolator.push(a.root, a.rotations, 0, 0);
+    interpolator.push(b.root, b.rotations, 500, 500);
+    // Not shown at once (that would jump half a second of motion), nor carried past it.
+    interpolator.sample(500, root, rotations);
+    expect(root[0]).toBeCloseTo(0, 6);
+    interpolator.sample(750, root, rotations);
+    expect(root[0]).toBeCloseTo(0.5, 6);
+    expect(yAngle(rotations, 3)).toBeCloseTo(Math.PI / 4, 5);
+    // The next pose arrives halfway through an ease: the new ease starts where the display is.
+    interpolator.push(c.root, c.rotations, 1000, 900);
+    interpolator.sample(900, root, rotations);
+    expect(root[0]).toBeCloseTo(0.8, 5);
+    interpolator.sample(1400, root, rotations);
+    expect(root[0]).toBeCloseTo(2, 6);
+    interpolator.sample(2000, root, rotations);
+    expect(root[0]).toBeCloseTo(2, 6);
   });
 
   it('must not modify its inputs, and forget everything on reset', () => {

@@ -16,6 +16,9 @@ describe('parseAppOptions', () => {
       stats: false,
       quality: 'auto',
       user: { kind: 'all' },
+      source: { kind: 'bridge' },
+      fov: 65,
+      model: 0,
       warnings: [],
     });
   });

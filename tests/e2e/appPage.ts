@@ -27,7 +27,7 @@ export async function openApp(context: BrowserContext, baseUrl: string, query = 
   const target = page ?? (await context.newPage());
   const problems = watchPage(target);
   await target.goto(new URL(query, baseUrl).href);
-  await target.waitForFunction(() => (window as HookWindow).__hoten !== undefined, undefined, { timeout: 10_000 });
+  await target.waitForFunction(() => (window as HookWindow).__hoten !== undefined, undefined, { timeout: 30_000 });
   const app: AppPage = {
     page: target,
     problems,

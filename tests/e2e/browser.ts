@@ -19,12 +19,12 @@ export interface TestBrowser {
  * Starts headless chromium with a fresh profile. A missing chromium is a failure, never a
  * skip: the browser tests are part of the suite.
  */
-export async function launchBrowser(viewport = { width: 960, height: 540 }): Promise<TestBrowser> {
+export async function launchBrowser(viewport = { width: 960, height: 540 }, extraArgs: readonly string[] = []): Promise<TestBrowser> {
   if (!existsSync(CHROMIUM_PATH)) {
     throw new Error(`The browser tests need chromium at ${CHROMIUM_PATH}, and it is not installed. Run \`apt-get install chromium\` (the CI script .ci/run installs it).`);
   }
   const profile = await mkdtemp(join(tmpdir(), 'hoten-e2e-profile-'));
-  const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM_PATH, headless: true, args: CHROMIUM_ARGS, viewport, deviceScaleFactor: 1 });
+  const context = await chromium.launchPersistentContext(profile, { executablePath: CHROMIUM_PATH, headless: true, args: [...CHROMIUM_ARGS, ...extraArgs], viewport, deviceScaleFactor: 1 });
   return {
     context,
     async close() {

@@ -111,9 +111,11 @@ describe('bridge response headers', () => {
       expect(headers['content-security-policy']).toContain("frame-ancestors 'none'");
     }
     const csp = parseHttpHead(responses[0]).headers['content-security-policy'];
-    expect(csp).toContain("script-src 'self';");
+    // WebAssembly may be compiled (the camera source's pose estimator); scripts may not be evaluated.
+    expect(csp).toContain("script-src 'self' 'wasm-unsafe-eval';");
     expect(csp).not.toContain('unsafe-inline');
-    expect(csp).not.toContain('unsafe-eval');
+    expect(csp).not.toContain("'unsafe-eval'");
+    expect(csp).toContain("media-src 'self' blob: https://models.example");
     expect(csp).toContain(`connect-src 'self' ws://${host} wss://${host} blob: data: https://models.example`);
     expect(csp).toContain("worker-src 'self'");
   });
