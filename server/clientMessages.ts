@@ -40,8 +40,8 @@ export function tokenMatches(expected: string, given: string | undefined): boole
 
 /**
  * Creates the handler for every message a client sends: rate limit, decode, role checks,
- * hello (publisher token), frame (publisher only), config (publisher, or a loopback viewer of
- * the bridge's own source). A bad message is
+ * hello (publisher token, or a page the bridge served on its own machine), frame (publisher
+ * only), config (publisher, or a loopback viewer of the bridge's own source). A bad message is
  * answered with an error; too many within the window close the connection with 4002.
  */
 export function createClientMessageHandler(context: ClientMessageContext): (peer: Peer, data: RawData, isBinary: boolean) => void {
@@ -62,6 +62,10 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
     peer.helloReceived = true;
     if (hello.role === 'viewer') return;
     const room = peer.room;
+    // A page this bridge served (its Origin says so), on this machine and not through a proxy —
+    // the camera source of a page at the sensor's computer — publishes without the token;
+    // everyone else, other local programs included, needs it as before.
+    if (peer.from.local && peer.from.origin !== undefined && peer.from.ownPage) return promote(peer, hello);
     if (context.publishToken === undefined) {
       peer.sendError('TOKEN_REFUSED', 'publishing is disabled: the bridge was started without --publish-token');
       return peer.close(CLOSE_CODES.TOKEN_REFUSED, 'publishing disabled: no publish token configured');
@@ -78,8 +82,15 @@ export function createClientMessageHandler(context: ClientMessageContext): (peer
       peer.sendError('TOKEN_REFUSED', hello.token === undefined ? 'publishing needs the token in hello.token' : 'the publish token is wrong');
       return peer.close(CLOSE_CODES.TOKEN_REFUSED, hello.token === undefined ? 'publish token required' : 'publish token refused');
     }
+    promote(peer, hello);
+  };
+
+  /** Makes a peer whose hello passed the checks its room's publisher, unless the room has one. */
+  const promote = (peer: Peer, hello: ClientHello): void => {
+    const room = peer.room;
     if (room.localSource !== null || room.publisher !== null) {
-      peer.sendError('ROOM_BUSY', `room "${room.name}" already has a publisher`);
+      const hint = room.localSource !== null ? ' (the bridge\'s own source feeds it: start the bridge with --source none, or publish to another room)' : '';
+      peer.sendError('ROOM_BUSY', `room "${room.name}" already has a publisher${hint}`);
       return peer.close(CLOSE_CODES.ROOM_BUSY, 'room already has a publisher');
     }
     context.rooms.promoteToPublisher(peer, { fps: hello.fps ?? 30, source: hello.source ?? 'remote publisher' });

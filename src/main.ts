@@ -86,7 +86,9 @@ const acceptFrame = (frame: RecordedFrame, receivedAt: number, sentAt?: number):
   const selected = users.select(frame.users);
   crowd.note(selected.truncated);
   const sent = selected.users.map((user) => privacy.prepareUser(user));
-  sourceControls.note({ t: frame.t, frame: frame.frame, users: sent });
+  const sentFrame = { t: frame.t, frame: frame.frame, users: sent };
+  sourceControls.note(sentFrame);
+  pageSource?.publish(sentFrame);
   worker.sendFrame(frame.t, sent, receivedAt, sentAt);
 };
 const socketUrl = resolveSocketUrl(options.server, options.room, location.href);
@@ -121,7 +123,7 @@ const privacy = new PrivacyMode(store, {
 });
 worker.init(new URL(SEGMENT_DATABASE_URL, document.baseURI).href, { privacy: privacy.effective });
 // A source in the page (?source=camera|video) replaces the bridge's frames.
-const pageSource = options.source.kind === 'bridge' ? null : startPageSource(options.source, options, { acceptFrame, statusPill, messages, showControls, nextPose });
+const pageSource = options.source.kind === 'bridge' ? null : startPageSource(options.source, options, { acceptFrame, statusPill, messages, showControls, nextPose, socketUrl });
 if (pageSource === null) connection.start();
 
 /** Nothing can be drawn: stop driving the page and show the controls (and the message). */

@@ -24,6 +24,8 @@ import { DEFAULT_HORIZONTAL_FOV_DEGREES } from '../camera/landmarkMapping';
  *   url=URL                    the video of source=video
  *   fov=DEGREES                the camera's horizontal field of view (source=camera|video), 30–120
  *   model=0|1                  the pose estimator's model: 0 lite (default, fastest), 1 full
+ *   publish=1                  (source=camera|video) also send the frames to the bridge room,
+ *                              for its other viewers; token=TOKEN when not on the bridge's machine
  *
  * A bad value never stops the page: the default is used and a warning says what is accepted.
  */
@@ -49,6 +51,10 @@ export interface AppOptions {
   readonly fov: number;
   /** The pose estimator's model complexity. */
   readonly model: 0 | 1;
+  /** A source in the page also publishes its frames to the bridge room. */
+  readonly publish: boolean;
+  /** The bridge's publish token (?token=), or null. */
+  readonly token: string | null;
   /** One sentence per ignored value, for the message area. */
   readonly warnings: readonly string[];
 }
@@ -178,6 +184,8 @@ export function parseAppOptions(search: string): AppOptions {
     source: readSource(params, warnings),
     fov: readNumber(params, 'fov', DEFAULT_HORIZONTAL_FOV_DEGREES, 30, 120, warnings),
     model: readNumber(params, 'model', 0, 0, 1, warnings) >= 0.5 ? 1 : 0,
+    publish: readFlag(params, 'publish', false, warnings),
+    token: params.get('token')?.trim() || null,
     warnings,
   };
 }

@@ -19,6 +19,8 @@ describe('parseAppOptions', () => {
       source: { kind: 'bridge' },
       fov: 65,
       model: 0,
+      publish: false,
+      token: null,
       warnings: [],
     });
   });

@@ -132,6 +132,39 @@ describe('bridge response headers', () => {
   });
 });
 
+describe('bridge publishing from its own page', () => {
+  const PAGE_HELLO = { type: 'hello', protocol: 1, role: 'publisher', fps: 2, source: 'camera page' };
+
+  it('must let a page it served on this machine publish without the token, and nobody else', async () => {
+    const b = await start({ allowedOrigins: ['http://127.0.0.1:5173'] });
+    const viewer = await connectClient(`${b.socketUrl}?room=desk`);
+    await viewer.waitFor((m) => m.type === 'hello');
+    const page = await connectClient(`${b.socketUrl}?room=desk`, { origin: `http://127.0.0.1:${b.port}` });
+    page.send(PAGE_HELLO);
+    expect(await page.waitFor((m) => m.type === 'hello' && m.role === 'publisher')).toMatchObject({ room: 'desk', fps: 2, source: 'camera page' });
+    page.send({ type: 'frame', frame: makeFrame(3, 0) });
+    expect(await viewer.waitFor((m) => m.type === 'frame')).toMatchObject({ room: 'desk' });
+
+    // A page of another origin, or the bridge's own page through a proxy, needs the token (none is configured).
+    for (const options of [{ origin: 'http://127.0.0.1:5173' }, { origin: `http://127.0.0.1:${b.port}`, headers: { 'X-Forwarded-For': '203.0.113.9' } }]) {
+      const other = await connectClient(`${b.socketUrl}?room=other`, options);
+      other.send(PAGE_HELLO);
+      expect(await other.waitFor((m) => m.type === 'error')).toMatchObject({ code: 'TOKEN_REFUSED' });
+      expect((await other.closed).code).toBe(4001);
+    }
+  });
+
+  it('must refuse the own page a room the bridge\'s own source feeds, saying how to free it', async () => {
+    const b = await start();
+    const page = await connectClient(b.socketUrl, { origin: `http://127.0.0.1:${b.port}` });
+    page.send(PAGE_HELLO);
+    const error = await page.waitFor((m) => m.type === 'error');
+    expect(error).toMatchObject({ code: 'ROOM_BUSY' });
+    expect(error.message).toContain('--source none');
+    expect((await page.closed).code).toBe(4004);
+  });
+});
+
 describe('bridge privacy changes', () => {
   it('must let only its own pages on this machine switch privacy, and log each change without frame data', async () => {
     const b = await start({ allowedOrigins: ['http://127.0.0.1:5173'] });
