@@ -14,6 +14,8 @@ import { METHOD_NAMES, type MethodName } from './methodNames';
 import { MetricsAccumulator } from './MetricsAccumulator';
 import { RawBaseline } from './rawBaseline';
 import { RestBaseline } from './restBaseline';
+import { StandingBaseline } from './standingBaseline';
+import { databaseStandingPose } from './standingPose';
 import { TakeMetricsAccumulator } from './TakeMetricsAccumulator';
 
 /** The scores of one user over one recording. */
@@ -48,7 +50,7 @@ export class UserScorer {
   readonly reliabilityTimes: number[] = [];
   /** The synthesis's lag behind the truth over every recording so far (reliable joints only). */
   readonly lag = new LagAccumulator();
-  private readonly baselines: BaselineMethod[] = [new RawBaseline(), new HoldBaseline(), new RestBaseline()];
+  private readonly baselines: BaselineMethod[];
   private readonly frame = createSensorFrame();
   private readonly truth = new Float64Array(SENSOR_JOINT_COUNT * 3);
   private readonly unusable = new Uint8Array(SENSOR_JOINT_COUNT);
@@ -62,6 +64,7 @@ export class UserScorer {
     raw: new JitterHistory(),
     hold: new JitterHistory(),
     rest: new JitterHistory(),
+    standing: new JitterHistory(),
     truth: new JitterHistory(),
   };
   private readonly inputHistory = new InputJitterHistory();
@@ -79,6 +82,7 @@ export class UserScorer {
     private readonly settings: EvaluationSettings = { withoutTruth: false },
   ) {
     this.pipeline = new SynthesisPipeline(database, {}, options);
+    this.baselines = [new RawBaseline(), new HoldBaseline(), new RestBaseline(), new StandingBaseline(standingPoseOf(database))];
   }
 
   /** Starts a recording (a new person for the pipeline) at `fps` frames per second. */
@@ -86,7 +90,7 @@ export class UserScorer {
     this.fps = fps;
     this.methods = createMethods();
     this.takes = this.settings.withoutTruth
-      ? { synthesis: new TakeMetricsAccumulator(), raw: new TakeMetricsAccumulator(), hold: new TakeMetricsAccumulator(), rest: new TakeMetricsAccumulator() }
+      ? { synthesis: new TakeMetricsAccumulator(), raw: new TakeMetricsAccumulator(), hold: new TakeMetricsAccumulator(), rest: new TakeMetricsAccumulator(), standing: new TakeMetricsAccumulator() }
       : null;
     this.scored = 0;
     this.hasTruth = null;
@@ -192,5 +196,17 @@ function createMethods(): Record<MethodName, MetricsAccumulator> {
     raw: new MetricsAccumulator(false),
     hold: new MetricsAccumulator(false),
     rest: new MetricsAccumulator(false),
+    standing: new MetricsAccumulator(false),
   };
+}
+
+/** The database's standing pose, made once per database (every scorer of a run shares it; read only). */
+const standingPoses = new WeakMap<SegmentDatabase, Float32Array>();
+function standingPoseOf(database: SegmentDatabase): Float32Array {
+  let pose = standingPoses.get(database);
+  if (pose === undefined) {
+    pose = databaseStandingPose(database);
+    standingPoses.set(database, pose);
+  }
+  return pose;
 }

@@ -6,7 +6,7 @@ import { RecordingError } from '../recording/RecordingError';
 import type { FillerKind, PipelineOptions } from '../synthesis/SynthesisPipeline';
 import { EvaluationError } from './EvaluationError';
 import { EvaluationRun, type EvaluationSettings, type RecordingResult } from './evaluateRecording';
-import { buildReport, formatReport, type EvaluationReport } from './evaluationReport';
+import { buildReport, formatReport, toContractJson, type EvaluationReport } from './evaluationReport';
 import { parseUserSelection, type UserSelection } from './userSelection';
 
 /** Where the command writes (process.stdout/stderr in the CLI, buffers in tests). */
@@ -127,7 +127,7 @@ export async function runEvaluationCommand(args: readonly string[], io: CommandI
     const databaseFile = parsed.database ?? defaults.database;
     const database = await loadDatabase(databaseFile);
     const report = await evaluateFiles(parsed.files, database, parsed.filler, (line) => io.stderr(line + '\n'), { withoutTruth: parsed.withoutTruth, user: parsed.user });
-    io.stdout(parsed.json ? JSON.stringify(report) + '\n' : formatReport(report));
+    io.stdout(parsed.json ? JSON.stringify(toContractJson(report)) + '\n' : formatReport(report));
     return 0;
   } catch (error) {
     if (isInputError(error)) {

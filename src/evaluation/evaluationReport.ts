@@ -206,3 +206,23 @@ export function formatReport(report: EvaluationReport): string {
   }
   return parts.join('\n') + '\n';
 }
+
+/** The methods the evaluation contract names (../shared/spec/evaluation.md); the others are this project's references. */
+const CONTRACT_METHODS: readonly MethodName[] = ['synthesis', 'raw', 'hold', 'rest'];
+
+/** The contract's four methods of a methods object. */
+function contractMethods(methods: Record<MethodName, MethodMetrics>): Record<string, MethodMetrics> {
+  return Object.fromEntries(CONTRACT_METHODS.map((name) => [name, methods[name]]));
+}
+
+/**
+ * The report as `npm run eval -- --json` prints it: exactly the contract's fields, every
+ * `methods` object with its synthesis, raw, hold and rest only. This project's further
+ * baselines (`standing`) are in the readable table and in eval:heldout's report.
+ */
+export function toContractJson(report: EvaluationReport): Record<string, unknown> {
+  const part = <T extends { methods: Record<MethodName, MethodMetrics> }>(entry: T) => ({ ...entry, methods: contractMethods(entry.methods) });
+  const out: Record<string, unknown> = { ...part(report), perRecording: report.perRecording.map(part) };
+  if (report.users !== undefined) out.users = Object.fromEntries(Object.entries(report.users).map(([id, user]) => [id, { ...part(user), perRecording: user.perRecording.map(part) }]));
+  return out;
+}

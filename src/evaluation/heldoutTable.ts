@@ -12,7 +12,8 @@ function cell(value: number | null | undefined, digits: number, width: number): 
  * The per-scenario table of `npm run eval:heldout`: the synthesis method's detection
  * (precision, recall, f1), rejected rate, the reliability stage's median ms per frame, the
  * whole pipeline's median and p99 ms per frame, then mpjpe (mm) of every method and
- * the error on the corrupted joints of synthesis against raw, the lower body's error, the
+ * the error on the corrupted joints of synthesis against raw, the lower body's error (synthesis,
+ * rest, standing), the
  * synthesis's jitter over the truth's and its lag behind the truth (frames; LagAccumulator).
  */
 export function formatHeldOutTable(
@@ -38,6 +39,7 @@ export function formatHeldOutTable(
     'raw'.padStart(6),
     'lower synth'.padStart(11),
     'rest'.padStart(6),
+    'stand'.padStart(6),
     'jitter÷truth'.padStart(12),
     'lag'.padStart(5),
   ].join(' ');
@@ -61,6 +63,7 @@ export function formatHeldOutTable(
       cell(m.raw.mpjpe_corrupt_mm, 1, 6),
       cell(m.synthesis.mpjpe_lower_mm, 1, 11),
       cell(m.rest.mpjpe_lower_mm, 1, 6),
+      cell(m.standing?.mpjpe_lower_mm, 1, 6),
       cell(ratio(m.synthesis.jitter, m.synthesis.truth_jitter), 2, 12),
       cell(lagFrames[name], 2, 5),
     ].join(' ');

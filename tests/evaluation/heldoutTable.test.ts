@@ -20,7 +20,7 @@ function metrics(overrides: Partial<MethodMetrics>): MethodMetrics {
 }
 
 function report(synthesis: Partial<MethodMetrics>, raw: Partial<MethodMetrics>): EvaluationReport {
-  const methods = { synthesis: metrics(synthesis), raw: metrics(raw), hold: metrics(raw), rest: metrics(raw) };
+  const methods = { synthesis: metrics(synthesis), raw: metrics(raw), hold: metrics(raw), rest: metrics(raw), standing: metrics(raw) };
   return { version: 1, recordings: 4, frames: 1954, methods, perRecording: [] };
 }
 

@@ -48,6 +48,7 @@ describe('npm run eval', () => {
     expect(report.version).toBe(1);
     expect(report.recordings).toBe(2);
     expect(report.frames).toBe(183);
+    // Exactly the contract's four methods (the project's `standing` baseline is left out of the JSON).
     expect(Object.keys(report.methods)).toEqual(['synthesis', 'raw', 'hold', 'rest']);
     for (const [name, metrics] of Object.entries(report.methods)) expectMetrics(metrics as Record<string, unknown>, name);
     expect(report.perRecording.map((r: { file: string }) => r.file)).toEqual(['eval-mixed.skel.jsonl', 'hand-made.skel.jsonl']);
