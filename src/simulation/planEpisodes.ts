@@ -42,7 +42,8 @@ const TIMELINES: Readonly<Record<Exclude<ScenarioName, 'clean' | 'privacy'>, Tim
 const MIXED_KINDS: readonly FailureKind[] = ['jump', 'occlusion', 'interference', 'backwardsLegs', 'swap'];
 const MIXED_WEIGHTS: readonly number[] = [0.35, 0.2, 0.15, 0.15, 0.15];
 
-const JUMP_JOINTS: readonly number[] = [
+/** Joints a jump may move (the torso, neck, shoulders and hips are steadier in a tracker). */
+export const JUMP_JOINTS: readonly number[] = [
   SENSOR_INDEX.head,
   SENSOR_INDEX.leftElbow,
   SENSOR_INDEX.rightElbow,

@@ -6,7 +6,8 @@ import type { SensorFrame } from '../sensorFrame';
 import type { CanonicalObservation } from '../toCanonical';
 import { bodyCentre } from './bodyMotion';
 import { jointNoiseSigma } from './depthNoise';
-import { boneLengthCue, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EdgeLengths } from './boneLengthCue';
+import { boneLengthCue, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EDGE_NAMES, EdgeLengths } from './boneLengthCue';
+import { legChainCue, legChainDistance } from './legChainCue';
 import { boneDirections } from './boneDirections';
 import { continuityCue, type ContinuityLimits } from './continuityCue';
 import { buildCoverageDistance, COVERAGE_CELL_ANGLE, coverageCue } from './coverageCue';
@@ -15,7 +16,7 @@ import { hierarchyCue } from './hierarchyCue';
 import { HingeMemory, hingeCue } from './hingeCue';
 import { Hysteresis } from './hysteresis';
 import { interferenceCue, mergedArmCue } from './interferenceCue';
-import { JumpMemory, jumpCue, type JumpSettings } from './jumpCue';
+import { JumpMemory, jumpCue, releaseSettledJumps, type JumpSettings } from './jumpCue';
 import { SwapMemory, swapCue, type SwapSettings } from './swapCue';
 import { BONE_EDGE, BONE_EDGE_ANY, BONE_JOINTS, COVERAGE_BLAME, LEFT_FOREARM_EDGE, PARENT_EDGE, RIGHT_FOREARM_EDGE, TRUNK_OF } from './reliabilityTables';
 import { observedLocalRotations } from './localRotations';
@@ -55,11 +56,16 @@ export interface ReliabilityCues {
   readonly hinge: Float32Array;
   /** [15] (d) capsule radius over distance (≥ 1 = inside the torso or hips). */
   readonly interference: Float32Array;
+  /** [15] (c) knee or foot outside the leg chain's range of motion (legChainCue.ts). */
+  readonly legChain: Float32Array;
   /** [15] (e) score inherited from the parent. */
   readonly hierarchy: Float32Array;
   /** [15] combined score the hysteresis sees (Infinity for an inferred or unusable joint). */
   readonly score: Float32Array;
 }
+
+/** Edges of the thigh and shin of each leg (left, right), for the leg lengths of legChainCue. */
+const LEG_EDGES = ['left', 'right'].map((side) => [EDGE_NAMES.indexOf(`${side}Hip–${side}Knee`), EDGE_NAMES.indexOf(`${side}Knee–${side}Foot`)]);
 
 /** Score given to joints that are not candidates (inferred or unusable): they can never pass. */
 const NOT_A_CANDIDATE = Infinity;
@@ -85,6 +91,8 @@ export class ReliabilityEstimator {
   private readonly swapSettings: SwapSettings;
   private readonly priors: ReliabilityPriors;
   private readonly coverageDistance: Uint8Array;
+  private readonly legChainDistance: Uint8Array;
+  private readonly legLengths = new Float32Array(2);
   private readonly edgeLengths = new EdgeLengths();
   private readonly jumpMemory = new JumpMemory();
   private readonly swapMemory = new SwapMemory();
@@ -93,6 +101,7 @@ export class ReliabilityEstimator {
   private readonly returned = new Uint8Array(SENSOR_JOINT_COUNT);
   private readonly cleared = new Uint8Array(SENSOR_JOINT_COUNT);
   private readonly jumping = new Uint8Array(SENSOR_JOINT_COUNT);
+  private readonly released = new Uint8Array(SENSOR_JOINT_COUNT);
   private readonly steady = new Uint8Array(SENSOR_JOINT_COUNT);
   private readonly hysteresis = new Hysteresis();
   private readonly candidate = new Uint8Array(SENSOR_JOINT_COUNT);
@@ -122,6 +131,7 @@ export class ReliabilityEstimator {
     this.proportions = proportions;
     this.priors = reliabilityPriors(database);
     this.coverageDistance = buildCoverageDistance(database.coverage, this.options.coverageMinCount);
+    this.legChainDistance = legChainDistance(database);
     const o = this.options;
     this.continuitySettings = { limits: database.limits, speedMargin: o.speedMargin, accelerationMargin: o.accelerationMargin, speedFloor: this.speedFloor, accelerationFloor: this.accelerationFloor, limitScale: this.limitScale };
     this.jumpSettings = {
@@ -149,6 +159,7 @@ export class ReliabilityEstimator {
       pose: new Float32Array(SENSOR_JOINT_COUNT),
       hinge: new Float32Array(SENSOR_JOINT_COUNT),
       interference: new Float32Array(SENSOR_JOINT_COUNT),
+      legChain: new Float32Array(SENSOR_JOINT_COUNT),
       hierarchy: new Float32Array(SENSOR_JOINT_COUNT),
       score: new Float32Array(SENSOR_JOINT_COUNT),
     };
@@ -249,6 +260,13 @@ export class ReliabilityEstimator {
     hingeCue(positions, cues.coverage, this.covered, candidate, o.hingeShortening, this.hingeMemory, cues.hinge);
     this.edgeLengths.calibrate(positions, this.steady, this.proportions.scale, cues.length);
     boneLengthCue(positions, candidate, this.edgeLengths, this.proportions.scale, depth, o.lengthTolerance, o.lengthNoiseSigmas, cues.length);
+    for (let side = 0; side < 2; side++) {
+      this.legLengths[side] = this.edgeLengths.current(LEG_EDGES[side][0], this.proportions.scale) + this.edgeLengths.current(LEG_EDGES[side][1], this.proportions.scale);
+    }
+    legChainCue(positions, this.steady, this.legLengths, this.legChainDistance, o.legChainDilation, cues.legChain);
+    // A jump whose joint fits its neighbours' lengths again is over (released jumps fail this
+    // frame still; the hysteresis asks for returnFrames passing frames after it).
+    if (o.jumpReleaseWhenSettled === 1) releaseSettledJumps(EDGE_JOINTS, cues.length, candidate, o.returnLevel, this.jumpMemory, this.released);
     for (let e = 0; e < EDGE_COUNT; e++) cues.edge[e] = cues.length[e];
     for (let bone = 0; bone < BONE_COUNT; bone++) {
       const e = BONE_EDGE[bone];
@@ -270,7 +288,7 @@ export class ReliabilityEstimator {
     }
     hierarchyCue(this.placement, PARENT_EDGE, cues.length, candidate, cues.hierarchy);
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-      cues.score[j] = candidate[j] === 1 ? Math.max(cues.jump[j], cues.swap[j], cues.blame[j], cues.interference[j], cues.pose[j], cues.hinge[j], cues.hierarchy[j]) : NOT_A_CANDIDATE;
+      cues.score[j] = candidate[j] === 1 ? Math.max(cues.jump[j], cues.swap[j], cues.blame[j], cues.interference[j], cues.pose[j], cues.hinge[j], cues.legChain[j], cues.hierarchy[j]) : NOT_A_CANDIDATE;
       this.cleared[j] = this.returned[j] === 1 || this.exchanged[j] === 1 ? 1 : 0;
     }
 

@@ -136,3 +136,34 @@ export function jumpCue(
     }
   }
 }
+
+/**
+ * Ends the jumps in progress whose joint is consistent with its neighbours again: every length
+ * edge to a candidate neighbour scores under `level` (the hysteresis' return level), and there is
+ * at least one. A jump that never jumps back (a leg failure ramping out, the tracker re-locking)
+ * is then no longer held for `maxFrames`: the joint is judged by the other cues from the next
+ * frame on, and the hysteresis still asks for its passing frames. The jump's own first frame is
+ * never released (age 1: the step itself is the evidence). Writes outReleased [15] (1 = released).
+ *
+ * @param edgeJoints [E×2] and lengthScore [E] the bone-length cue's edges and scores
+ */
+export function releaseSettledJumps(edgeJoints: Int8Array, lengthScore: Float32Array, candidate: Uint8Array, level: number, memory: JumpMemory, outReleased: Uint8Array): void {
+  outReleased.fill(0);
+  for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
+    if (memory.age[j] < 2) continue;
+    let edges = 0;
+    let broken = 0;
+    for (let e = 0; e < lengthScore.length; e++) {
+      const a = edgeJoints[e * 2];
+      const b = edgeJoints[e * 2 + 1];
+      if (a !== j && b !== j) continue;
+      if (candidate[a === j ? b : a] !== 1) continue;
+      edges++;
+      if (!(lengthScore[e] < level)) broken++;
+    }
+    if (edges > 0 && broken === 0) {
+      memory.age[j] = 0;
+      outReleased[j] = 1;
+    }
+  }
+}

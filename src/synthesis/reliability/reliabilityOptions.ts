@@ -28,6 +28,8 @@ export interface ReliabilityOptions {
   jumpReturnFraction: number;
   /** (b) A jumped joint that has not come back is accepted at its new place after this many frames. */
   jumpMaxFrames: number;
+  /** (b) 1: a jump in progress ends as soon as every length edge of the joint passes again (jumpCue.ts releaseSettledJumps); 0: only by coming back or after jumpMaxFrames. */
+  jumpReleaseWhenSettled: number;
   /** (b) Frames a joint must have been reliable for its position to be a reference a jump is measured from. */
   jumpReferenceFrames: number;
 
@@ -46,6 +48,8 @@ export interface ReliabilityOptions {
   coverageNoiseSigmas: number;
   /** (c) A limb bent the impossible way whose reach shrank by at least this much (m) has its end joint wrong too. */
   hingeShortening: number;
+  /** (c) Leg chain: accept knee and foot places within this many voxels (0.12 leg length) of a place the database fills (legChainCue.ts). */
+  legChainDilation: number;
   /** (c) Bone length: relative tolerance (fraction of the expected length). */
   lengthTolerance: number;
   /** (c) Bone length: extra absolute tolerance per σ of the depth noise at the joints' distance, in σ. */
@@ -79,6 +83,7 @@ export const DEFAULT_RELIABILITY_OPTIONS: Readonly<ReliabilityOptions> = Object.
   jumpReturnFraction: 0.5,
   jumpMaxFrames: 10,
   jumpReferenceFrames: 3,
+  jumpReleaseWhenSettled: 0,
   swapSeparation: 0.08,
   swapCrossedFraction: 0.4,
   swapMaxFrames: 90,
@@ -86,6 +91,7 @@ export const DEFAULT_RELIABILITY_OPTIONS: Readonly<ReliabilityOptions> = Object.
   coverageDilation: 1,
   coverageNoiseSigmas: 1,
   hingeShortening: 0.015,
+  legChainDilation: 1,
   lengthTolerance: 0.1,
   lengthNoiseSigmas: 3,
   torsoRadius: 0.12,

@@ -86,6 +86,22 @@ describe('ReliabilityEstimator', () => {
     }
   });
 
+  it('must reject a hand that jumps 30 cm for one frame for at most 3 frames, and nothing else', () => {
+    const { estimator, standing } = warmedUp();
+    const observation = createCanonicalObservation();
+    const rejectedFrames = new Int32Array(SENSOR_JOINT_COUNT);
+    for (let f = 0; f < 20; f++) {
+      const positions = jitter(standing, 40 + f);
+      if (f === 5) positions[J.rightHand * 3] += 300;
+      const frame = frameOf(positions);
+      const reliable = estimator.update(frame, observe(frame, observation), DT);
+      for (let j = 0; j < SENSOR_JOINT_COUNT; j++) if (reliable[j] === 0) rejectedFrames[j]++;
+    }
+    expect(rejectedFrames[J.rightHand]).toBeGreaterThanOrEqual(1);
+    expect(rejectedFrames[J.rightHand]).toBeLessThanOrEqual(3);
+    for (let j = 0; j < SENSOR_JOINT_COUNT; j++) if (j !== J.rightHand) expect(rejectedFrames[j], `joint ${j}`).toBe(0);
+  });
+
   it('must flag a 30 cm jump for the frames it lasts, and trust the joint again right after', () => {
     const { estimator, standing } = warmedUp();
     const observation = createCanonicalObservation();
