@@ -19,6 +19,12 @@ export interface PageSourceTargets {
   readonly socketUrl: string;
 }
 
+/**
+ * The rate the camera page announces when it publishes: what the estimator gives without a GPU
+ * (1–2 images a second), so that viewers do not take its pauses for a stalled sensor.
+ */
+export const PUBLISHED_FPS = 1;
+
 /** A source in the page, and the publisher of its frames when ?publish=1. */
 export interface PageSource {
   /** Sends a frame as the page sends it on (users chosen, privacy applied) to the bridge room, when publishing. */
@@ -52,7 +58,7 @@ export function startPageSource(source: Exclude<SkeletonSourceOption, { kind: 'b
   let publisherText = '';
   const redraw = (): void => targets.statusPill.showSource(cameraStatus.kind, publisherText === '' ? cameraStatus.text : `${cameraStatus.text} · ${publisherText}`);
   const publisher = options.publish
-    ? new PagePublisher(targets.socketUrl, browserConnectionEnvironment(), { token: options.token ?? undefined, fps: 2, source: source.kind === 'camera' ? 'camera page' : `video page (${source.url.slice(0, 100)})` }, (state) => {
+    ? new PagePublisher(targets.socketUrl, browserConnectionEnvironment(), { token: options.token ?? undefined, fps: PUBLISHED_FPS, source: source.kind === 'camera' ? 'camera page' : `video page (${source.url.slice(0, 100)})` }, (state) => {
         publisherText = describePublisher(state);
         redraw();
         if (state.kind === 'refused' || state.kind === 'retrying') targets.messages.show({ kind: state.kind === 'refused' ? 'error' : 'warning', key: 'publish', title: 'The camera\u2019s frames do not reach the bridge', detail: state.kind === 'refused' ? `${state.reason} A page on the bridge\u2019s own computer needs no token but a room the bridge\u2019s own source does not feed (npm start -- --source none, or ?room=NAME); any other page needs ?token= with the bridge\u2019s --publish-token.` : `${state.reason} Trying again.`, timeoutMs: state.kind === 'retrying' ? 8000 : undefined });

@@ -6,7 +6,7 @@ import type { ServerConfig, ServerError, ServerFrame, ServerHello } from '../pro
 import type { ProtocolError, ProtocolErrorCode } from '../protocol/protocolErrors';
 import { PROTOCOL_VERSION } from '../protocol/protocolLimits';
 import { type BackoffOptions, backoffDelay, DEFAULT_BACKOFF } from './backoff';
-import { type ConnectionState, NO_FRAMES_AFTER_MS, OPEN_TIMEOUT_MS } from './connectionState';
+import { type ConnectionState, noFramesAfterMs, OPEN_TIMEOUT_MS } from './connectionState';
 import { describeClose } from './describeClose';
 
 /** The part of the browser's WebSocket the connection uses (a fake one in tests). */
@@ -284,7 +284,7 @@ export class BridgeConnection {
       const now = this.env.now();
       if (this.hello !== null) {
         const since = this.lastFrameAt ?? this.helloAt;
-        if (now - since > NO_FRAMES_AFTER_MS && this.stateValue.kind !== 'no-frames') {
+        if (now - since > noFramesAfterMs(this.hello.fps) && this.stateValue.kind !== 'no-frames') {
           this.setState({ kind: 'no-frames', url: this.url, hello: this.hello, lastFrameAt: this.lastFrameAt });
         }
       }

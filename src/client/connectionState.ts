@@ -24,6 +24,15 @@ export type ConnectionStateKind = ConnectionState['kind'];
 /** Connected but no frame for longer than this (ms) is shown as "no sensor frames". */
 export const NO_FRAMES_AFTER_MS = 1000;
 
+/**
+ * How long without a frame counts as "no frames" for a stream announced at `fps`: at least
+ * NO_FRAMES_AFTER_MS, and three of its frame intervals (a camera page without a GPU publishes
+ * 1–2 frames a second; its pauses are not a stalled sensor).
+ */
+export function noFramesAfterMs(fps: number): number {
+  return Number.isFinite(fps) && fps > 0 ? Math.max(NO_FRAMES_AFTER_MS, 3000 / fps) : NO_FRAMES_AFTER_MS;
+}
+
 /** A socket that has not opened after this long (ms) is abandoned and retried. */
 export const OPEN_TIMEOUT_MS = 5000;
 

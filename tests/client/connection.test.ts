@@ -79,6 +79,18 @@ describe('BridgeConnection', () => {
     expect(kinds()).toEqual(['connecting', 'live', 'no-frames', 'live']);
   });
 
+  it('must give a slow stream (a camera page announcing 1 fps) three of its intervals before reporting no frames', () => {
+    const { env, connection } = setup();
+    connection.start();
+    env.socket.open();
+    env.socket.message({ ...HELLO, fps: 1, source: 'camera page' });
+    env.socket.message(frameText(1));
+    env.advance(2500);
+    expect(connection.state.kind).toBe('live');
+    env.advance(800);
+    expect(connection.state.kind).toBe('no-frames');
+  });
+
   it('must report no sensor frames when a bridge never sends any', () => {
     const { env, connection } = setup();
     connection.start();

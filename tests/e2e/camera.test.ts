@@ -140,8 +140,10 @@ describe('camera source (browser)', () => {
       const viewerBrowser = await launchBrowser();
       closeViewer = () => viewerBrowser.close();
       const viewer = await openApp(viewerBrowser.context, sourceless.url, '/');
-      const pose = await viewer.waitForPose();
-      expect(pose.jointReliable.reduce((sum, r) => sum + r, 0)).toBeGreaterThanOrEqual(8);
+      await viewer.waitForPose();
+      // The viewer's own pipeline warms up on the published frames (1–2 a second): most joints are then taken from them.
+      await waitForValue(() => viewer.pose(), (pose) => pose !== null && pose.jointReliable.reduce((sum, r) => sum + r, 0) >= 8, 60_000, 'a viewer pose with most joints from the published frames');
+      // The publisher announces its slow rate: its pauses are not "no frames".
       expect((await viewer.state()).connection).toBe('live');
       const stats = sourceless.stats();
       expect(stats.publishers).toBe(1);
