@@ -201,7 +201,7 @@ export class Synthesizer {
     this.frames.local(this.frame, this.databaseLocal);
     const continuous = this.frame === this.lastFrame + 1;
     this.targetsAndOutput(observation, reliableJoints, proportions, continuous, dt);
-    this.place(observation, reliableJoints, proportions, continuous, dt);
+    this.place(proportions);
     this.applyFootLock(observation, proportions, dt);
     // A limb whose middle joint is unreliable still reaches its reliable end (limbReach.ts).
     this.limbReach.apply(reliableJoints, observation.jointPositions, this.rotations, this.rootPosition, proportions.offsets, proportions.scale, dt, this.positions);
@@ -252,6 +252,7 @@ export class Synthesizer {
     const halfLife = this.config.halfLife;
     const s = this.scratch;
     const hips = BONE_INDEX.hips;
+    const neckBone = BONE_INDEX.neck;
     // The segment's hips turn to the user's heading (or keep turning as the segment does).
     const databaseHeading = headingOf(this.databaseLocal, hips * 4);
     let wantedHeading = this.outputHeading;
@@ -267,13 +268,23 @@ export class Synthesizer {
     else if (continuous && this.lastFrame >= 0) wantedHeading = this.outputHeading + (databaseHeading - this.frames.heading(this.lastFrame));
     removeHeading(this.databaseLocal, hips * 4, databaseHeading - wantedHeading, this.databaseLocal, hips * 4);
 
-    // The output's joints as drawn so far (parents first), from the sensed root: where each bone starts.
-    const aiming = observation.rootSensed && observation.boneSensed[hips] === 1;
-    if (aiming) for (let c = 0; c < 3; c++) this.drawnJoints[c] = observation.rootPosition[c];
+    // The output's joints as drawn so far (parents first): where each bone starts. A body hung
+    // from the sensed neck (privacy mode) has its root only once hips…upperChest are known, so
+    // until the neck it is drawn from the origin, aims nothing, and is moved under the neck then.
+    const hanging = this.hangsFromNeck(observation, reliableJoints);
+    if (!hanging) this.placeRoot(observation, reliableJoints, proportions, continuous, dt, ORIGIN, 0);
+    let aiming = !hanging;
+    for (let c = 0; c < 3; c++) this.drawnJoints[c] = hanging ? 0 : this.rootPosition[c];
     for (let b = 0; b < BONE_COUNT; b++) {
       const parent = BONE_PARENT[b];
       const o = b * 4;
-      if (aiming && parent >= 0) drawnJoint(this.world, parent, proportions.offsets, b, this.drawnJoints);
+      if (parent >= 0) drawnJoint(this.world, parent, proportions.offsets, b, this.drawnJoints);
+      if (b === neckBone && hanging) {
+        this.placeRoot(observation, reliableJoints, proportions, continuous, dt, this.drawnJoints, neckBone * 3);
+        // Bones 0…neck are exactly the neck's chain (hips, spine, chest, upperChest: parents first).
+        for (let j = 0; j <= neckBone; j++) for (let c = 0; c < 3; c++) this.drawnJoints[j * 3 + c] += this.rootPosition[c];
+        aiming = true;
+      }
       const directionOnly = sensed[b] === 1 && observation.boneDirectionOnly[b] === 1 && parent >= 0;
       const key = !sensed[b] ? this.segment : directionOnly ? DIRECTION_KEY - this.segment : SENSOR_KEY;
       if (directionOnly) this.directionTarget(observation, b);
@@ -371,15 +382,21 @@ export class Synthesizer {
     return frame >= 0 && clip >= 0 ? this.frames.database.clipRanges[clip * 2] : 0;
   }
 
-  /** Root position: sensed hips, or hung under the sensed neck over the floor; inertialized. */
-  private place(observation: CanonicalObservation, reliable: Uint8Array, proportions: FillerProportions, continuous: boolean, dt: number): void {
+  /** The root is hung under the sensed neck this frame: the hips are not reliable, the neck is. */
+  private hangsFromNeck(observation: CanonicalObservation, reliable: Uint8Array): boolean {
+    return !(observation.rootSensed && observation.boneSensed[BONE_INDEX.hips]) && reliable[SENSOR_INDEX.neck] === 1;
+  }
+
+  /**
+   * Root position into rootPosition: sensed hips, or hung under the sensed neck over the floor;
+   * inertialized. `neckAboveRoot[neckIndex…+2]`: the neck joint relative to the root with this
+   * frame's hips…upperChest rotations and the person's proportions (metres; read only when hanging).
+   */
+  private placeRoot(observation: CanonicalObservation, reliable: Uint8Array, proportions: FillerProportions, continuous: boolean, dt: number, neckAboveRoot: ArrayLike<number>, neckIndex: number): void {
     const scale = proportions.scale;
     const root = this.rootTarget;
     this.frames.root(this.frame, this.databaseRoot, 0);
-    // Pose relative to the root, with the person's proportions.
-    forwardKinematics(this.rotations, ORIGIN, proportions.offsets, this.positions, this.world);
     const neck = SENSOR_INDEX.neck;
-    const neckBone = BONE_INDEX.neck;
     let key: number;
     if (observation.rootSensed && observation.boneSensed[BONE_INDEX.hips]) {
       root.set(observation.rootPosition);
@@ -387,13 +404,12 @@ export class Synthesizer {
       this.observeFloorFromFeet(observation, reliable, proportions);
     } else if (reliable[neck]) {
       const np = neck * 3;
-      root[0] = observation.jointPositions[np] - this.positions[neckBone * 3];
-      root[2] = observation.jointPositions[np + 2] - this.positions[neckBone * 3 + 2];
+      root[0] = observation.jointPositions[np] - neckAboveRoot[neckIndex];
+      root[2] = observation.jointPositions[np + 2] - neckAboveRoot[neckIndex + 2];
       // The body hangs from the sensed neck; the floor is where a standing person's feet would
       // be: the highest such estimate seen lately (sitting lowers the neck, never raises it).
-      const neckAboveRoot = this.positions[neckBone * 3 + 1];
       const standingRoot = REST_ROOT_POSITION[1] * scale;
-      const hung = observation.jointPositions[np + 1] - this.neckSiteHeight(observation, reliable, scale) - neckAboveRoot;
+      const hung = observation.jointPositions[np + 1] - this.neckSiteHeight(observation, reliable, scale) - neckAboveRoot[neckIndex + 1];
       const floorSeen = hung - standingRoot;
       if (!this.floorKnown) {
         this.floorY = floorSeen;
@@ -429,7 +445,11 @@ export class Synthesizer {
     this.previousRootTarget.set(root);
     this.previousRoot.set(this.rootPosition);
     for (let c = 0; c < 3; c++) this.rootPosition[c] = root[c] + this.rootOffset[c];
-    for (let b = 0; b < BONE_COUNT; b++) for (let c = 0; c < 3; c++) this.positions[b * 3 + c] += this.rootPosition[c];
+  }
+
+  /** Output joint positions and world rotations from the final rotations and root. */
+  private place(proportions: FillerProportions): void {
+    forwardKinematics(this.rotations, this.rootPosition, proportions.offsets, this.positions, this.world);
   }
 
   /**

@@ -2,12 +2,12 @@ import { describe, expect, it } from 'vitest';
 import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../../src/skeleton/canonicalSkeleton';
 import { PRIVACY_KEEP, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { Synthesizer } from '../../src/synthesis/Synthesizer';
-import { forwardKinematics } from '../../src/skeleton/forwardKinematics';
+import { forwardKinematics, sensorJointPositions } from '../../src/skeleton/forwardKinematics';
 import { toCanonical, createCanonicalObservation } from '../../src/synthesis/toCanonical';
 import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from '../../src/synthesis/boneSource';
 import { restClip, sinusoidalClip } from '../motion/canonicalClips';
 import { axisAngle } from '../math/quaternionHelpers';
-import { ALL_RELIABLE, CANONICAL_PROPORTIONS, databaseFrom, sensorFrameOfPose, smallDatabase, restPose } from './synthesisTestKit';
+import { ALL_RELIABLE, CANONICAL_PROPORTIONS, databaseFrom, sensorFrameOfPose, sensorJointsOfPose, smallDatabase, restPose } from './synthesisTestKit';
 import type { SensorFrame } from '../../src/synthesis/sensorFrame';
 
 const proportions = CANONICAL_PROPORTIONS;
@@ -220,6 +220,32 @@ describe('Synthesizer', () => {
       hipsHeights.push(synthesizer.rootPosition[1]);
     }
     expect(Math.abs(hipsHeights[1] - hipsHeights[0])).toBeLessThan(0.005);
+  });
+
+  it('must put the sensed shoulders, elbows and hands where they were sensed (privacy mode)', () => {
+    // The person's estimated clavicles start wider and lower on the chest than the sensor's
+    // (proportions are estimates): each sensed bone must be aimed from where the output draws
+    // it, as in full mode, or the whole arm is off by the clavicle's error (about 6 cm here).
+    const offsets = REST_OFFSETS.slice();
+    offsets.set([0.06, 0.06, 0], BONE_INDEX.leftShoulder * 3);
+    offsets.set([-0.06, 0.06, 0], BONE_INDEX.rightShoulder * 3);
+    const person = { offsets, scale: 1 };
+    const synthesizer = new Synthesizer(databaseFrom([restClip('stand', 120, [0, 1, 0])]), { privacy: true });
+    const observation = createCanonicalObservation();
+    for (let i = 0; i < 60; i++) {
+      toCanonical(sensorFrameOfPose(restPose(), [0, 1, -2.5], 0, PRIVACY_KEEP), PRIVACY_KEEP, observation);
+      synthesizer.step(observation, PRIVACY_KEEP, person, 1 / 30);
+    }
+    const sensed = sensorJointsOfPose(restPose(), [0, 1, -2.5]);
+    const positions = new Float32Array(BONE_COUNT * 3);
+    const world = new Float32Array(BONE_COUNT * 4);
+    const output = new Float32Array(SENSOR_JOINT_COUNT * 3);
+    forwardKinematics(synthesizer.rotations, synthesizer.rootPosition, offsets, positions, world);
+    sensorJointPositions(positions, world, output);
+    for (const joint of ['leftShoulder', 'rightShoulder', 'leftElbow', 'rightElbow', 'leftHand', 'rightHand'] as const) {
+      const j = SENSOR_INDEX[joint] * 3;
+      expect(Math.hypot(output[j] - sensed[j], output[j + 1] - sensed[j + 1], output[j + 2] - sensed[j + 2]), joint).toBeLessThan(0.03);
+    }
   });
 
   it('must not lean a standing body about its planted feet while the sensed upright person walks on (privacy mode)', () => {
