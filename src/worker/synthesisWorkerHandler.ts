@@ -1,6 +1,7 @@
 import { readSegmentDatabase } from '../database/readSegmentDatabase';
 import { SegmentDatabaseError } from '../database/SegmentDatabaseError';
 import { PeopleSynthesis } from '../synthesis/PeopleSynthesis';
+import { PipelineWarmUp } from '../synthesis/pipelineWarmUp';
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { DatabaseDownloadError, downloadSegmentDatabase } from './downloadSegmentDatabase';
@@ -12,6 +13,9 @@ export type PostReply = (reply: WorkerReply, transfer?: Transferable[]) => void;
 
 /** Downloads segments.bin for an init with `databaseUrl` (downloadSegmentDatabase, or a test's). */
 export type DownloadDatabase = (url: string) => Promise<ArrayBuffer>;
+
+/** Runs a function soon, after messages already queued (setTimeout 0, or a test's). */
+export type Schedule = (run: () => void) => void;
 
 const CONFIG_KEYS = Object.keys(SYNTHESIS_CONFIG_RANGES) as readonly (keyof SynthesisConfig)[];
 
@@ -31,10 +35,33 @@ export class SynthesisWorkerHandler {
   private readonly download: DownloadDatabase;
   /** Counts init and dispose requests, so a download that finishes late knows it is stale. */
   private generation = 0;
+  private readonly schedule: Schedule;
+  /** The warm-up running until the first frame (pipelineWarmUp.ts), or null. */
+  private warmUp: PipelineWarmUp | null = null;
+  private warmUpRun = 0;
 
-  constructor(post: PostReply, download: DownloadDatabase = downloadSegmentDatabase) {
+  constructor(post: PostReply, download: DownloadDatabase = downloadSegmentDatabase, schedule: Schedule = (run) => void setTimeout(run, 0)) {
     this.post = post;
     this.download = download;
+    this.schedule = schedule;
+  }
+
+  /** Frames the warm-up has run (for tests). */
+  get warmUpFrames(): number {
+    return this.warmUpRun;
+  }
+
+  /** Warms the pipeline's code up in steps, between messages, until the first real frame. */
+  private startWarmUp(warmUp: PipelineWarmUp): void {
+    this.warmUp = warmUp;
+    const step = (): void => {
+      if (this.warmUp !== warmUp) return;
+      const more = warmUp.run();
+      this.warmUpRun = warmUp.framesRun;
+      if (more) this.schedule(step);
+      else this.warmUp = null;
+    };
+    this.schedule(step);
   }
 
   handle(message: unknown): void {
@@ -60,6 +87,7 @@ export class SynthesisWorkerHandler {
         case 'dispose':
           this.generation++;
           this.pipeline = null;
+          this.warmUp = null;
           this.post({ type: 'disposed', id });
           break;
         default:
@@ -97,6 +125,7 @@ export class SynthesisWorkerHandler {
     if (checked === null) return;
     this.pipeline = new PeopleSynthesis(segments, checked);
     this.post({ type: 'ready', id, frames: segments.frames, segments: segments.segments });
+    this.startWarmUp(new PipelineWarmUp(segments));
   }
 
   private configure(id: number, config: unknown): void {
@@ -154,6 +183,8 @@ export class SynthesisWorkerHandler {
       this.error(id, 'BAD_FRAME', `frame ${id}: t must be a finite number of milliseconds`);
       return;
     }
+    // Real work has come: the warm-up stops.
+    this.warmUp = null;
     const started = performance.now();
     const result = this.pipeline.processFrame(users, request.t);
     const transfer: Transferable[] = [];

@@ -7,6 +7,7 @@ import { parseRecordingText } from '../../src/recording/parseRecordingLine';
 import { BONE_COUNT } from '../../src/skeleton/canonicalSkeleton';
 import { readSegmentDatabase } from '../../src/database/readSegmentDatabase';
 import { DatabaseDownloadError } from '../../src/worker/downloadSegmentDatabase';
+import { WARM_UP_FRAMES, WARM_UP_STEP } from '../../src/synthesis/pipelineWarmUp';
 
 const databaseFile = fileURLToPath(new URL('../../public/segments.bin', import.meta.url));
 const recording = parseRecordingText(readFileSync(fileURLToPath(new URL('../fixtures/eval-mixed.skel.jsonl', import.meta.url)), 'utf8'));
@@ -245,5 +246,26 @@ describe('SynthesisWorkerHandler', () => {
       { type: 'disposed', id: 2 },
       { type: 'error', id: 3, code: 'NOT_READY' },
     ]);
+  });
+
+  it('must warm the pipeline up between messages until the first frame, then stop', async () => {
+    const queue: (() => void)[] = [];
+    const replies: WorkerReply[] = [];
+    const handler = new SynthesisWorkerHandler((reply) => replies.push(reply), undefined, (run) => queue.push(run));
+    handler.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    expect(replies[0].type).toBe('ready');
+    // Two steps run, then a real frame comes: the warm-up stops and the frame is answered.
+    queue.shift()!();
+    queue.shift()!();
+    expect(handler.warmUpFrames).toBe(2 * WARM_UP_STEP);
+    handler.handle(frameMessage(2));
+    expect(replies.at(-1)).toMatchObject({ type: 'pose', id: 2 });
+    while (queue.length > 0) queue.shift()!();
+    expect(handler.warmUpFrames).toBe(2 * WARM_UP_STEP);
+    // Without frames it runs to the end.
+    const idle = new SynthesisWorkerHandler(() => undefined, undefined, (run) => queue.push(run));
+    idle.handle({ type: 'init', id: 1, database: databaseBuffer() });
+    while (queue.length > 0) queue.shift()!();
+    expect(idle.warmUpFrames).toBe(WARM_UP_FRAMES);
   });
 });
