@@ -16,8 +16,8 @@ import { SynthesisPipeline } from './SynthesisPipeline';
  * segment search and the filling run too.
  */
 export const WARM_UP_FRAMES = 240;
-/** Frames per step: the worker checks for real work between steps. */
-export const WARM_UP_STEP = 20;
+/** Frames per step: the worker checks for real work between steps (a first frame waits at most one step, a few ms once past the first). */
+export const WARM_UP_STEP = 10;
 
 const LOWER = new Set<number>(LOWER_BODY_JOINTS.map((name) => SENSOR_INDEX[name]));
 
