@@ -49,7 +49,7 @@ export async function startCameraHarness(videos: readonly string[], log: (line: 
   };
 }
 
-/** Opens the video source page and waits until its pose estimator has produced a first result. */
+/** Opens the video source page and waits until its pose estimator's first result has posed the avatar. */
 export async function openVideoPage(harness: CameraHarness, video: string, query: string, log: (line: string) => void, timeoutMs = 120_000): Promise<Page> {
   const page = await harness.browser.newPage({ viewport: { width: 960, height: 540 } });
   page.on('pageerror', (error) => log(`page error: ${error.message}`));
@@ -59,7 +59,12 @@ export async function openVideoPage(harness: CameraHarness, video: string, query
   await page.goto(new URL(`/?source=video&url=${harness.mediaPath(video)}${query}`, harness.bridge.url).href);
   const started = Date.now();
   // Polled with evaluate: the page's policy allows no string evaluation (waitForFunction).
-  while (!(await page.evaluate(() => ((window as unknown as { __hotenCamera?: { counters: { processed: number } } }).__hotenCamera?.counters.processed ?? 0) > 0))) {
+  // Until the first image's pose is on the avatar: the estimator's first image takes seconds (it
+  // compiles its graph), and its pose must not count as one of the measured frames.
+  while (!(await page.evaluate(() => {
+    const w = window as unknown as { __hotenCamera?: { counters: { processed: number } }; __hoten?: { stats(): { posesReceived: number } } };
+    return (w.__hotenCamera?.counters.processed ?? 0) > 0 && (w.__hoten?.stats().posesReceived ?? 0) > 0;
+  }))) {
     if (Date.now() - started > timeoutMs) throw new Error(`${basename(video)}: the pose estimator gave no result within ${timeoutMs / 1000} s`);
     await page.waitForTimeout(250);
   }
