@@ -197,7 +197,7 @@ export class CameraSource {
     if (this.input.kind === 'camera') return now - this.startedAt;
     const videoMs = this.video.currentTime * 1000;
     if (videoMs < this.lastVideoMs) {
-      this.loopOffsetMs += (Number.isFinite(this.video.duration) ? this.video.duration * 1000 : this.lastVideoMs) ;
+      this.loopOffsetMs += (Number.isFinite(this.video.duration) ? this.video.duration * 1000 : this.lastVideoMs);
       this.counters.loops++;
     }
     this.lastVideoMs = videoMs;

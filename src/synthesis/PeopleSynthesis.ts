@@ -66,6 +66,8 @@ export class PeopleSynthesis {
   private config: Partial<SynthesisConfig>;
   private readonly people = new Map<number, Person>();
   private nextKey = 1;
+  /** [MAX_PEOPLE × 3] this frame's tracked centre of each kept user (trackedCentre), mm. */
+  private readonly centres = new Float64Array(MAX_PEOPLE * 3);
   /** Id exchanges undone so far (two pipelines given back to their people). */
   swaps = 0;
 
@@ -101,10 +103,12 @@ export class PeopleSynthesis {
    */
   processFrame(users: readonly RecordedUser[], t: number): PeopleFrameResult {
     const kept = nearestUsers(users, MAX_PEOPLE).filter((user, index, list) => list.findIndex((other) => other.id === user.id) === index);
+    for (let u = 0; u < kept.length; u++) trackedCentre(kept[u], this.centres, u * 3);
     this.undoIdSwaps(kept);
     const results: PersonResult[] = [];
     const seen = new Set<number>();
-    for (const user of kept) {
+    for (let u = 0; u < kept.length; u++) {
+      const user = kept[u];
       seen.add(user.id);
       let person = this.people.get(user.id);
       if (person === undefined) {
@@ -112,7 +116,7 @@ export class PeopleSynthesis {
         this.people.set(user.id, person);
       }
       person.lastSeenT = t;
-      trackedCentre(user, person.centre);
+      person.centre.set(this.centres.subarray(u * 3, u * 3 + 3));
       sensorFrameFromUser(user, person.frame);
       results.push({ userId: user.id, person: person.key, frame: person.frame, output: person.pipeline.processFrame(person.frame, t) });
     }
@@ -134,14 +138,14 @@ export class PeopleSynthesis {
    * with how far it is from the other's (SWAP_COST_RATIO, SWAP_MIN_JUMP_MM).
    */
   private undoIdSwaps(users: readonly RecordedUser[]): void {
-    const now = users.map((user) => trackedCentre(user, new Float64Array(3)));
+    const now = this.centres;
     for (let a = 0; a < users.length; a++) {
       for (let b = a + 1; b < users.length; b++) {
         const pa = this.people.get(users[a].id);
         const pb = this.people.get(users[b].id);
-        if (pa === undefined || pb === undefined || Number.isNaN(now[a][0]) || Number.isNaN(now[b][0]) || Number.isNaN(pa.centre[0]) || Number.isNaN(pb.centre[0])) continue;
-        const stay = distance(now[a], pa.centre) + distance(now[b], pb.centre);
-        const exchange = distance(now[a], pb.centre) + distance(now[b], pa.centre);
+        if (pa === undefined || pb === undefined || Number.isNaN(now[a * 3]) || Number.isNaN(now[b * 3]) || Number.isNaN(pa.centre[0]) || Number.isNaN(pb.centre[0])) continue;
+        const stay = distance(now, a * 3, pa.centre) + distance(now, b * 3, pb.centre);
+        const exchange = distance(now, a * 3, pb.centre) + distance(now, b * 3, pa.centre);
         if (stay > SWAP_MIN_JUMP_MM && exchange < SWAP_COST_RATIO * stay) {
           this.people.set(users[a].id, pb);
           this.people.set(users[b].id, pa);
@@ -152,24 +156,24 @@ export class PeopleSynthesis {
   }
 }
 
-/** Writes the mean of a user's tracked joints (pc > 0), mm, into `out` (NaN when none); returns `out`. */
-function trackedCentre(user: RecordedUser, out: Float64Array): Float64Array {
+/** Writes the mean of a user's tracked joints (pc > 0), mm, into out[offset..offset+2] (NaN when none). */
+function trackedCentre(user: RecordedUser, out: Float64Array, offset: number): void {
   let count = 0;
-  out.fill(0);
+  out.fill(0, offset, offset + 3);
   if (user.state === 'tracked') {
     for (const joint of user.joints) {
       if (joint === null || joint[3] <= 0) continue;
-      out[0] += joint[0];
-      out[1] += joint[1];
-      out[2] += joint[2];
+      out[offset] += joint[0];
+      out[offset + 1] += joint[1];
+      out[offset + 2] += joint[2];
       count++;
     }
   }
-  if (count === 0) out.fill(Number.NaN);
-  else for (let c = 0; c < 3; c++) out[c] /= count;
-  return out;
+  if (count === 0) out.fill(Number.NaN, offset, offset + 3);
+  else for (let c = 0; c < 3; c++) out[offset + c] /= count;
 }
 
-function distance(a: Float64Array, b: Float64Array): number {
-  return Math.hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+/** Distance between a[offset..offset+2] and b[0..2]. */
+function distance(a: Float64Array, offset: number, b: Float64Array): number {
+  return Math.hypot(a[offset] - b[0], a[offset + 1] - b[1], a[offset + 2] - b[2]);
 }
