@@ -11,6 +11,7 @@ import { ReliabilityEstimator } from './reliability/ReliabilityEstimator';
 import type { ReliabilityOptions } from './reliability/reliabilityOptions';
 import { createSensorFrame, type SensorFrame } from './sensorFrame';
 import { JointSmoothing, type JointSmoothingSettings } from './jointSmoothing';
+import { SensorSites } from './sensorSites';
 import { Synthesizer } from './Synthesizer';
 import { createCanonicalObservation, toCanonical, type CanonicalObservation } from './toCanonical';
 
@@ -53,9 +54,9 @@ export interface PipelineOptions {
  * docs/evaluation.md, "Smoothing".
  */
 export const OUTPUT_SMOOTHING: Readonly<JointSmoothingSettings> = Object.freeze({
-  polynomial: Object.freeze({ window: 17, degree: 2 as const }),
-  oneEuro: Object.freeze({ minCutoff: 6, beta: 0.01, derivativeCutoff: 1 }),
-  stages: 3,
+  polynomial: Object.freeze({ window: 9, degree: 2 as const }),
+  oneEuro: Object.freeze({ minCutoff: 1, beta: 0.02, derivativeCutoff: 1 }),
+  stages: 2,
 });
 /** The steadier smoothing of the same joints that chooses the segments (see OUTPUT_SMOOTHING). */
 export const SELECTION_SMOOTHING: Readonly<JointSmoothingSettings> = Object.freeze({
@@ -81,6 +82,8 @@ const DEFAULT_DT = 1 / 30;
 export class SynthesisPipeline {
   readonly reliability: ReliabilityEstimator;
   readonly proportions: BodyProportions;
+  /** Where this tracker puts its joints on this person (sensorSites.ts). */
+  readonly sites = new SensorSites();
   /** The filler in use. */
   readonly filler: PoseFiller;
   /** 'segments' or 'hold'. */
@@ -132,6 +135,7 @@ export class SynthesisPipeline {
     this.filler.reset();
     this.smoothing.reset();
     this.selectionSmoothing.reset();
+    this.sites.reset();
     this.lastT = Number.NaN;
   }
 
@@ -163,6 +167,10 @@ export class SynthesisPipeline {
     const out = this.output;
     forwardKinematics(this.filler.rotations, this.filler.rootPosition, this.proportions.offsets, this.bonePositions, this.boneWorld);
     sensorJointPositions(this.bonePositions, this.boneWorld, this.canonicalJoints, this.proportions.scale);
+    if (this.fillerKind === 'segments') {
+      this.sites.apply(this.boneWorld, this.canonicalJoints);
+      this.sites.learn(this.canonicalJoints, this.reliableObservation.jointPositions, this.reliable, this.filler.boneSource, this.boneWorld);
+    }
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) canonicalToSensorPosition(this.canonicalJoints, j * 3, out.predictedPositions, j * 3);
     out.jointReliable.set(this.reliable);
     out.segment = this.filler.segment;

@@ -1,7 +1,7 @@
 import { Quaternion, Vector3 } from 'three';
 import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKinematics';
-import { SENSABLE_BONE } from '../skeleton/sensorMapping';
+import { SENSABLE_BONE, SENSOR_SITE_OFFSETS } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { headingOf, removeHeading } from '../math/heading';
@@ -136,6 +136,8 @@ export class Synthesizer {
   private readonly rootVelocity = new Float32Array(3);
   private readonly scratch = new Float32Array(8);
   private readonly databaseRoot = new Float32Array(6);
+  /** Where the head bone must start for the head site to land on the sensed head, metres. */
+  private readonly headTarget = new Float32Array(3);
 
   constructor(database: SegmentDatabase, config: Partial<SynthesisConfig> = {}) {
     this.frames = new DatabaseFrames(database);
@@ -290,7 +292,14 @@ export class Synthesizer {
       if (directionOnly) this.directionTarget(observation, b);
       else if (sensed[b]) {
         const aim = AIM_JOINT[b];
-        if (aim >= 0 && aiming && reliableJoints[aim] === 1 && parent >= 0) {
+        if (b === neckBone && aiming && reliableJoints[SENSOR_INDEX.head] === 1 && sensed[BONE_INDEX.head] === 1) {
+          // The neck points at where the head bone must start for its head site to land on the
+          // sensed head: the sensed head less the site turned by the head's sensed rotation.
+          headSiteTarget(observation, proportions.scale, this.headTarget);
+          copyQuaternionsFlat(observation.worldRotations, o, this.aimed, o, 1);
+          aimBone(this.aimed, b, proportions.offsets, BONE_INDEX.head * 3, this.drawnJoints, b * 3, this.headTarget, 0);
+          multiplyInverseFirstFlat(this.world, parent * 4, this.aimed, o, this.target, o);
+        } else if (aim >= 0 && aiming && reliableJoints[aim] === 1 && parent >= 0) {
           // Aim from where the output draws the bone at the sensed joint (sensedDirections.ts).
           copyQuaternionsFlat(observation.worldRotations, o, this.aimed, o, 1);
           aimBone(this.aimed, b, proportions.offsets, AIM_CHILD[b] * 3, this.drawnJoints, b * 3, observation.jointPositions, aim * 3);
@@ -511,6 +520,16 @@ export class Synthesizer {
 
 const jointOffset = new Vector3();
 const parentRotation = new Quaternion();
+const headSite = new Vector3();
+const headRotation = new Quaternion();
+
+/** The sensed head (the centre of the head) less its site offset (scaled) turned by the head's sensed world rotation, into `out` [3]. */
+function headSiteTarget(observation: CanonicalObservation, scale: number, out: Float32Array): void {
+  headRotation.fromArray(observation.worldRotations as unknown as number[], BONE_INDEX.head * 4);
+  headSite.set(SENSOR_SITE_OFFSETS[SENSOR_INDEX.head * 3], SENSOR_SITE_OFFSETS[SENSOR_INDEX.head * 3 + 1], SENSOR_SITE_OFFSETS[SENSOR_INDEX.head * 3 + 2]).multiplyScalar(scale).applyQuaternion(headRotation);
+  const h = SENSOR_INDEX.head * 3;
+  for (let c = 0; c < 3; c++) out[c] = observation.jointPositions[h + c] - headSite.getComponent(c);
+}
 
 /** positions[bone] = positions[parent] + world[parent] · offsets[bone] (metres). */
 function drawnJoint(world: Float32Array, parent: number, offsets: Float32Array, bone: number, positions: Float32Array): void {

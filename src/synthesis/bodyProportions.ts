@@ -13,8 +13,8 @@ const MEASUREMENTS = [
   { name: 'shin', pairs: [['leftKnee', 'leftFoot'], ['rightKnee', 'rightFoot']], bones: ['leftFoot', 'rightFoot'] },
   { name: 'hipWidth', pairs: [['leftHip', 'rightHip']], bones: ['leftUpperLeg', 'rightUpperLeg'] },
   { name: 'shoulderWidth', pairs: [['leftShoulder', 'rightShoulder']], bones: ['leftShoulder', 'rightShoulder', 'leftUpperArm', 'rightUpperArm'] },
-  { name: 'upperTrunk', pairs: [['torso', 'neck']], bones: ['upperChest', 'neck'] },
-  { name: 'lowerTrunk', pairs: [['torso', 'midHip']], bones: ['spine', 'chest'] },
+  // The whole trunk, hips to neck: trackers put the torso joint at different heights, so it does not split the chain.
+  { name: 'trunk', pairs: [['neck', 'midHip']], bones: ['spine', 'chest', 'upperChest', 'neck'] },
   { name: 'neckHead', pairs: [['neck', 'head']], bones: ['head'] },
 ] as const;
 

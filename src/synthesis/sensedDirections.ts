@@ -16,7 +16,6 @@ const B = BONE_INDEX;
 const J = SENSOR_INDEX;
 /** Each aiming bone, its child bone, and the sensor joint that child stands on. */
 const AIMS: readonly (readonly [number, number, number])[] = [
-  [B.spine, B.chest, J.torso],
   [B.upperChest, B.neck, J.neck],
   [B.leftShoulder, B.leftUpperArm, J.leftShoulder],
   [B.rightShoulder, B.rightUpperArm, J.rightShoulder],

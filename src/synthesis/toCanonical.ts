@@ -69,11 +69,6 @@ const a = new Vector3();
 const b = new Vector3();
 const c = new Vector3();
 const restDirection = new Vector3();
-const spineX = new Vector3();
-const shoulderX = new Vector3();
-const blendX = new Vector3();
-const lowerUp = new Vector3();
-const upperUp = new Vector3();
 const hipsRotation = new Quaternion();
 const upperRotation = new Quaternion();
 const relative = new Quaternion();
@@ -213,25 +208,12 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
         out.heading = headingFromX(c.set(1, 0, 0).applyQuaternion(upperRotation));
         out.headingSensed = true;
       }
-      if (upKnown && hipsKnown && usable(frame, use, J.torso) && usable(frame, use, J.neck)) {
-        // The spine bones point where the joints are: spine and chest from the hips joint to the
-        // torso, upperChest from the torso to the neck, so forward kinematics puts the torso and
-        // the neck where they were sensed. Their twist goes a third and two thirds of the way
-        // from the hip line to the shoulder line.
-        spineX.set(1, 0, 0).applyQuaternion(hipsRotation);
-        shoulderX.set(1, 0, 0).applyQuaternion(upperRotation);
-        lowerUp.copy(joint(out, J.torso, c)).sub(b.fromArray(out.rootPosition as unknown as number[]));
-        upperUp.copy(joint(out, J.neck, b)).sub(c);
-        blendX.copy(spineX).multiplyScalar(2).add(shoulderX);
-        if (frameRotation(blendX, lowerUp, swing)) store(out, B.spine, swing);
-        blendX.copy(shoulderX).multiplyScalar(2).add(spineX);
-        if (frameRotation(blendX, upperUp, swing)) store(out, B.chest, swing);
-        if (frameRotation(shoulderX, upperUp, swing)) {
-          store(out, B.upperChest, swing);
-          upperRotation.copy(swing);
-        }
-      } else if (upKnown && hipsKnown) {
-        // Without the torso: spread hips⁻¹ · upper evenly over the three spine bones.
+      if (upKnown && hipsKnown) {
+        // hips⁻¹ · upper spread evenly over the three spine bones. The torso only tilts the upper
+        // body (neck − torso): trackers put it anywhere from the chest (NiTE2) to the bottom of
+        // the spine (Kinect v1's Spine, 10 cm above the hips joint), and splitting the chain at
+        // it bent the spine by the convention and made Kinect v1's neck and head jitter
+        // (docs/evaluation.md, "Sensor sites").
         relative.copy(hipsRotation).invert().multiply(upperRotation);
         step.copy(identity).slerp(relative, 1 / 3);
         swing.copy(hipsRotation).multiply(step);

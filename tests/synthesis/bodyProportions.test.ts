@@ -23,22 +23,32 @@ function personJoints(scale: number, armFactor = 1): Float32Array {
 }
 
 describe('BodyProportions', () => {
-  it('must learn an upper trunk 1.7 × canonical (a tracker whose torso joint sits low on the spine), and refuse one twice that', () => {
-    for (const [factor, learned] of [[1.7, true], [2.2, false]] as const) {
+  it('must measure the trunk from the hips to the neck wherever the tracker puts its torso, and refuse one twice too long', () => {
+    const upperChest = BONE_INDEX.upperChest;
+    const trunkRatio = (move: (joints: Float32Array) => void) => {
       const proportions = new BodyProportions();
       const joints = personJoints(1);
+      move(joints);
       const reliable = new Uint8Array(SENSOR_JOINT_COUNT).fill(1);
-      const neck = SENSOR_INDEX.neck * 3;
-      const torso = SENSOR_INDEX.torso * 3;
-      for (let c = 0; c < 3; c++) joints[torso + c] = joints[neck + c] + (joints[torso + c] - joints[neck + c]) * factor;
       for (let frame = 0; frame < WARM_UP_SAMPLES * 2; frame++) proportions.update(joints, reliable);
-      const upperChest = BONE_INDEX.upperChest;
-      const ratio = proportions.offsets[upperChest * 3 + 1] / REST_OFFSETS[upperChest * 3 + 1];
-      if (learned) expect(ratio).toBeCloseTo(factor, 2);
-      else expect(ratio).toBeLessThan(1.2);
-    }
+      return proportions.offsets[upperChest * 3 + 1] / REST_OFFSETS[upperChest * 3 + 1];
+    };
+    const neck = SENSOR_INDEX.neck * 3;
+    const torso = SENSOR_INDEX.torso * 3;
+    // Kinect v1's Spine joint: the torso 12 cm lower on the spine. The trunk's bones keep their length.
+    expect(trunkRatio((joints) => (joints[torso + 1] -= 0.12))).toBeCloseTo(1, 3);
+    // A neck 1.3 × as far above the hips is learned; 2.2 × is a tracking error.
+    const stretch = (factor: number) => (joints: Float32Array) => {
+      const l = SENSOR_INDEX.leftHip * 3;
+      const r = SENSOR_INDEX.rightHip * 3;
+      for (let c = 0; c < 3; c++) {
+        const mid = (joints[l + c] + joints[r + c]) / 2;
+        joints[neck + c] = mid + (joints[neck + c] - mid) * factor;
+      }
+    };
+    expect(trunkRatio(stretch(1.3))).toBeCloseTo(1.3, 2);
+    expect(trunkRatio(stretch(2.2))).toBeLessThan(1.2);
   });
-
 
   it('must converge to the person’s scale from noisy reliable frames', () => {
     const proportions = new BodyProportions();

@@ -50,10 +50,10 @@ function run(settings: typeof OUTPUT_SMOOTHING): { lag: number; jitterKept: numb
 }
 
 describe('JointSmoothing', () => {
-  it('must lag a noisy sine sweep by at most one frame with the output smoothing, and take out most of its jitter', () => {
+  it('must lag a noisy sine sweep by at most one frame with the output smoothing, and take out two thirds of its jitter', () => {
     const output = run(OUTPUT_SMOOTHING);
     expect(output.lag).toBeLessThanOrEqual(1);
-    expect(output.jitterKept).toBeLessThan(0.2);
+    expect(output.jitterKept).toBeLessThan(0.35);
     // The heavier selection smoothing lags more: the two are not the same filter.
     expect(run(SELECTION_SMOOTHING).lag).toBeGreaterThan(output.lag);
   });
