@@ -1,7 +1,6 @@
 import { Matrix4, Quaternion, Vector3 } from 'three';
 import { BONE_COUNT, BONE_INDEX, REST_END_SITES, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
-import { SENSOR_JOINT_SITES } from '../skeleton/sensorMapping';
 import { sensorToCanonicalPosition, mirrorQuaternionZ } from '../skeleton/sensorSpace';
 import type { SensorFrame } from './sensorFrame';
 
@@ -78,8 +77,6 @@ const twist = new Quaternion();
 const inverse = new Quaternion();
 const identity = new Quaternion();
 const headRotation = new Quaternion();
-/** The sensed head joint is the centre of the head: this offset from the head bone's joint, in its frame, metres. */
-const HEAD_SITE = SENSOR_JOINT_SITES.head.offset;
 
 const leftClavicle = new Quaternion();
 const rightClavicle = new Quaternion();
@@ -227,14 +224,16 @@ export function toCanonical(frame: SensorFrame, use: Uint8Array, out: CanonicalO
   }
 
   // Neck and head: the head turns with its own orientation when the sensor gives one; the neck
-  // points at the head joint, which sits HEAD_SITE below the sensed head centre in the head's frame.
+  // points at the sensed head centre. (Pointing it at the head bone's joint, the head site below the
+  // centre, measured it over 6 cm where a tracker puts its neck halfway up the neck (Azure), and
+  // the continuity cue took that noise for a head turning too fast: docs/reliability.md. The
+  // synthesis aims the output's neck at the head site itself.)
   if (upperKnown && usable(frame, use, J.neck) && usable(frame, use, J.head)) {
     const headOriented = frame.orientationConfidences[J.head] >= 0.5;
     joint(out, J.head, a);
     if (headOriented) {
       mirrorQuaternionZ(frame.orientations, J.head * 4, out.worldRotations, B.head * 4);
       headRotation.fromArray(out.worldRotations as unknown as number[], B.head * 4).normalize();
-      a.sub(c.set(HEAD_SITE[0], HEAD_SITE[1], HEAD_SITE[2]).applyQuaternion(headRotation));
     }
     a.sub(joint(out, J.neck, b));
     if (a.lengthSq() > 1e-8) {

@@ -121,6 +121,10 @@ export class EdgeLengths {
     return CANONICAL_EDGE_LENGTHS[e] * scale;
   }
 
+  /** True while edge e's expected length is still the canonical guess (no calibration median yet). */
+  guessing(e: number): boolean {
+    return this.estimates.ready[e] !== 1 && this.calibrationCount[e] < CALIBRATION_MIN_SAMPLES;
+  }
   /** True while edge e's length is not yet this person's (canonical guess or a short calibration): its tolerance is wider. */
   unlearned(e: number): boolean {
     return this.estimates.ready[e] !== 1 && !this.calibrated(e);
@@ -205,11 +209,15 @@ export function boneLengthCue(
     const b = EDGE_JOINTS[e * 2 + 1];
     if (candidate[a] !== 1 || candidate[b] !== 1) continue;
     const expected = lengths.current(e, scale);
-    const extra = lengths.unlearned(e) ? UNLEARNED_TOLERANCE : 0;
+    // Before the calibration has its first median the expected length is the canonical guess,
+    // and trackers differ from it by up to 1.7 × (Kinect v1's torso–neck): only lengths the
+    // calibration itself would refuse fail then (docs/reliability.md, "(c) Bone lengths").
+    const guessing = lengths.guessing(e);
+    const extra = !guessing && lengths.unlearned(e) ? UNLEARNED_TOLERANCE : 0;
     const tolerance = (relativeTolerance + extra) * expected + noise;
     const length = distance(positions, a, b);
-    const low = expected * (1 - EDGE_BAND[e * 2]);
-    const high = expected * (1 + EDGE_BAND[e * 2 + 1]);
+    const low = guessing ? expected * CALIBRATION_MIN_RATIO : expected * (1 - EDGE_BAND[e * 2]);
+    const high = guessing ? expected * CALIBRATION_MAX_RATIO : expected * (1 + EDGE_BAND[e * 2 + 1]);
     const outside = length < low ? low - length : length > high ? length - high : 0;
     outScore[e] = outside / tolerance;
   }

@@ -1,4 +1,5 @@
 import { SENSOR_INDEX } from '../../skeleton/sensorJoints';
+import { restSensorDistance } from '../../skeleton/restPose';
 
 /**
  * Cue (d), interference between body parts (method.md §2.2): a depth tracker that loses an arm
@@ -21,6 +22,10 @@ export interface InterferenceSettings {
 const J = SENSOR_INDEX;
 const TESTED = Int8Array.from([J.leftElbow, J.rightElbow, J.leftHand, J.rightHand]);
 const midHip = new Float64Array(3);
+const hipStart = new Float64Array(3);
+const hipEnd = new Float64Array(3);
+/** Half the distance between the hip joints of the canonical skeleton, metres. */
+const CANONICAL_HALF_HIP_WIDTH = restSensorDistance(J.leftHip, J.rightHip) / 2;
 
 /** Distance from point q to the segment a–b (all [x,y,z] at the given offsets). */
 export function pointSegmentDistance(q: ArrayLike<number>, qo: number, a: ArrayLike<number>, ao: number, b: ArrayLike<number>, bo: number): number {
@@ -43,6 +48,20 @@ export function interferenceCue(positions: Float32Array, candidate: Uint8Array, 
   const hipsKnown = candidate[J.leftHip] === 1 && candidate[J.rightHip] === 1;
   if (hipsKnown) {
     for (let axis = 0; axis < 3; axis++) midHip[axis] = (positions[J.leftHip * 3 + axis] + positions[J.rightHip * 3 + axis]) / 2;
+    // The hips capsule is the pelvis, centred between the hip joints and as wide as a canonical
+    // pelvis of the person's size, along the sensed hip line: trackers put their hip joints at
+    // different widths (Kinect v1's 25 % outside the joint centres), and a capsule between them
+    // held a Kinect v1 elbow hanging beside the hip (docs/reliability.md, "(d) Interference").
+    const hx = positions[J.leftHip * 3] - positions[J.rightHip * 3];
+    const hy = positions[J.leftHip * 3 + 1] - positions[J.rightHip * 3 + 1];
+    const hz = positions[J.leftHip * 3 + 2] - positions[J.rightHip * 3 + 2];
+    const half = (CANONICAL_HALF_HIP_WIDTH * scale) / Math.max(Math.hypot(hx, hy, hz), 1e-6);
+    hipStart[0] = midHip[0] + hx * half;
+    hipStart[1] = midHip[1] + hy * half;
+    hipStart[2] = midHip[2] + hz * half;
+    hipEnd[0] = midHip[0] - hx * half;
+    hipEnd[1] = midHip[1] - hy * half;
+    hipEnd[2] = midHip[2] - hz * half;
   }
   const torsoRadius = settings.torsoRadius * scale;
   const hipRadius = settings.hipRadius * scale;
@@ -56,7 +75,7 @@ export function interferenceCue(positions: Float32Array, candidate: Uint8Array, 
       if (candidate[J.neck] === 1) score = Math.max(score, ratio(torsoRadius, pointSegmentDistance(positions, p, positions, J.neck * 3, positions, J.torso * 3)));
       if (hipsKnown) score = Math.max(score, ratio(torsoRadius, pointSegmentDistance(positions, p, positions, J.torso * 3, midHip, 0)));
     }
-    if (hipsKnown) score = Math.max(score, ratio(hipRadius, pointSegmentDistance(positions, p, positions, J.leftHip * 3, positions, J.rightHip * 3)));
+    if (hipsKnown) score = Math.max(score, ratio(hipRadius, pointSegmentDistance(positions, p, hipStart, 0, hipEnd, 0)));
     if (limbRadius > 0 && (j === J.leftHand || j === J.rightHand)) {
       // The other forearm, and both thighs.
       const otherElbow = j === J.leftHand ? J.rightElbow : J.leftElbow;

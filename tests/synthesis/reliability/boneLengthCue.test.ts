@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SENSOR_INDEX } from '../../../src/skeleton/sensorJoints';
-import { boneLengthCue, CALIBRATION_MIN_SAMPLES, CALIBRATION_SAMPLES, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EDGE_WARM_UP_SAMPLES, EdgeLengths, RECALIBRATE_AFTER } from '../../../src/synthesis/reliability/boneLengthCue';
+import { boneLengthCue, CALIBRATION_MAX_RATIO, CALIBRATION_MIN_RATIO, CALIBRATION_MIN_SAMPLES, CALIBRATION_SAMPLES, CANONICAL_EDGE_LENGTHS, EDGE_COUNT, EDGE_JOINTS, EDGE_WARM_UP_SAMPLES, EdgeLengths, RECALIBRATE_AFTER } from '../../../src/synthesis/reliability/boneLengthCue';
 
 const J = SENSOR_INDEX;
 const FOREARM = (() => {
@@ -13,6 +13,13 @@ function withForearm(length: number): Float32Array {
   positions.set([0.3, 1.2, -2], J.leftElbow * 3);
   positions.set([0.3 + length, 1.2, -2], J.leftHand * 3);
   return positions;
+}
+
+/** The forearm's length score at `factor` × its canonical length, every joint a candidate, 2 m away. */
+function forearmScore(lengths: EdgeLengths, factor: number): number {
+  const score = new Float32Array(EDGE_COUNT);
+  boneLengthCue(withForearm(CANONICAL_EDGE_LENGTHS[FOREARM] * factor), new Uint8Array(15).fill(1), lengths, 1, 2, 0.1, 3, score);
+  return score[FOREARM];
 }
 
 describe('boneLengthCue', () => {
@@ -33,18 +40,34 @@ describe('boneLengthCue', () => {
     expect(score[FOREARM]).toBeGreaterThan(1);
   });
 
-  it('must use the canonical length with a wide tolerance before learning', () => {
+  it('must fail only lengths the calibration would refuse while the length is still the canonical guess', () => {
     const lengths = new EdgeLengths();
     const score = new Float32Array(EDGE_COUNT);
     const candidate = new Uint8Array(15).fill(1);
-    // 20 % longer than canonical: within the 10 % + 30 % tolerance of an edge not learned yet.
-    boneLengthCue(withForearm(CANONICAL_EDGE_LENGTHS[FOREARM] * 1.2), candidate, lengths, 1, 2, 0.1, 3, score);
-    expect(score[FOREARM]).toBeLessThan(0.5);
+    // 1.7 × canonical (Kinect v1's torso–neck is that long): a tracker's own length, not a failure.
     boneLengthCue(withForearm(CANONICAL_EDGE_LENGTHS[FOREARM] * 1.7), candidate, lengths, 1, 2, 0.1, 3, score);
+    expect(score[FOREARM]).toBe(0);
+    // Past CALIBRATION_MAX_RATIO (and below CALIBRATION_MIN_RATIO) it fails at once.
+    boneLengthCue(withForearm(CANONICAL_EDGE_LENGTHS[FOREARM] * CALIBRATION_MAX_RATIO * 1.6), candidate, lengths, 1, 2, 0.1, 3, score);
+    expect(score[FOREARM]).toBeGreaterThan(1);
+    boneLengthCue(withForearm(CANONICAL_EDGE_LENGTHS[FOREARM] * CALIBRATION_MIN_RATIO * 0.3), candidate, lengths, 1, 2, 0.1, 3, score);
     expect(score[FOREARM]).toBeGreaterThan(1);
     candidate[J.leftHand] = 0;
     boneLengthCue(withForearm(1), candidate, lengths, 1, 2, 0.1, 3, score);
     expect(score[FOREARM]).toBe(0);
+  });
+
+  it('must use the calibration\'s first median with a wide tolerance until the calibration ends', () => {
+    const lengths = new EdgeLengths();
+    const steady = new Uint8Array(15).fill(1);
+    const noFailure = new Float32Array(EDGE_COUNT);
+    const canonical = CANONICAL_EDGE_LENGTHS[FOREARM];
+    for (let f = 0; f < CALIBRATION_MIN_SAMPLES; f++) lengths.calibrate(withForearm(canonical), steady, 1, noFailure);
+    expect(lengths.guessing(FOREARM)).toBe(false);
+    expect(lengths.unlearned(FOREARM)).toBe(true);
+    // 20 % longer: within the 10 % + 30 % tolerance of a length not calibrated to the end.
+    expect(forearmScore(lengths, 1.2)).toBeLessThan(0.6);
+    expect(forearmScore(lengths, 1.7)).toBeGreaterThan(1);
   });
 
   it('must calibrate an edge to this person\'s length from tracked frames, robust to a minority of bad samples', () => {
@@ -56,12 +79,8 @@ describe('boneLengthCue', () => {
     for (let f = 0; f < CALIBRATION_SAMPLES; f++) lengths.calibrate(withForearm(f % 5 === 0 ? canonical * 1.9 : canonical * 1.5), steady, 1, noFailure);
     expect(lengths.calibrated(FOREARM)).toBe(true);
     expect(lengths.current(FOREARM, 1)).toBeCloseTo(canonical * 1.5, 6);
-    const score = new Float32Array(EDGE_COUNT);
-    const candidate = new Uint8Array(15).fill(1);
-    boneLengthCue(withForearm(canonical * 1.5), candidate, lengths, 1, 2, 0.1, 3, score);
-    expect(score[FOREARM]).toBe(0);
-    boneLengthCue(withForearm(canonical * 1.9), candidate, lengths, 1, 2, 0.1, 3, score);
-    expect(score[FOREARM]).toBeGreaterThan(1);
+    expect(forearmScore(lengths, 1.5)).toBe(0);
+    expect(forearmScore(lengths, 1.9)).toBeGreaterThan(1);
   });
 
   it('must use the running median while calibrating, ignore joints that are not steady, and measure again an edge that keeps failing', () => {

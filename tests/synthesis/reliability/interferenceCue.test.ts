@@ -36,6 +36,24 @@ describe('interferenceCue', () => {
     expect(score[J.rightHand]).toBeLessThan(1);
   });
 
+  it('must measure the hips as a pelvis of the person\'s size, whatever width the tracker puts its hip joints at', () => {
+    const settings = { torsoRadius: 0.12, hipRadius: 0.08, limbRadius: 0 };
+    const candidate = new Uint8Array(15).fill(1);
+    const score = new Float32Array(15);
+    // Kinect v1's hip joints 25 % outside the joint centres: 11 cm to each side instead of 9.
+    const wide = body();
+    wide.set([0.1125, -0.3, 0], J.leftHip * 3);
+    wide.set([-0.1125, -0.3, 0], J.rightHip * 3);
+    // A hand hanging beside the hip, 19 cm out: outside a canonical pelvis (9 cm + 8 cm), inside a capsule between the wide joints.
+    wide.set([0.19, -0.3, 0], J.leftHand * 3);
+    interferenceCue(wide, candidate, 1, settings, score);
+    expect(score[J.leftHand]).toBeLessThan(1);
+    // On the hip itself it is still inside.
+    wide.set([0.12, -0.3, 0.03], J.leftHand * 3);
+    interferenceCue(wide, candidate, 1, settings, score);
+    expect(score[J.leftHand]).toBeGreaterThan(1);
+  });
+
   it('must pull in the elbow of a merged hand whose forearm still fits, not of one whose forearm broke', () => {
     const score = new Float32Array(15);
     score[J.leftHand] = 1.4;
