@@ -1,6 +1,6 @@
 /**
  * npm run eval:heldout -- [--json] [--filler segments|hold] [--option NAME=VALUE ...] [--seed-base N] [--scenarios A,B]
- *                         [--profile NAME|all] [--without-truth]
+ *                         [--profile NAME|all] [--without-truth] [--families]
  * Builds (or reuses) an evaluation database without the held-out clips 29_03, 14_25, 14_31 and
  * 16_15, simulates each of them in every scenario (clean, occlusion, interference,
  * backwards-legs, jumps, swap, mixed, privacy; fixed seeds; up to 25 s each), runs the
@@ -12,6 +12,9 @@
  *   --scenarios A,B      only these scenarios
  *   --profile NAME|all   the sensor profile simulated (docs/sensor-profiles.md; default nite2), or
  *                        every profile: one table per profile, then a summary row per profile and scenario
+ *   --families           the held-out failure families instead of the scenarios (src/evaluation/heldoutFamilies.ts:
+ *                        family-jumps, family-reversed, family-thrown-back, family-lifted, family-crossed,
+ *                        family-mixed; each laid over the clean recordings); they may also be named in --scenarios
  *   --without-truth      simulate the recordings without truth and evaluate them as real takes
  *                        (eval --without-truth): rejection per joint, longest rejection, sensor deviation
  * With --json: one object {"database": FILE, "scenarios": {name: {synthesis, raw, hold, rest}},
@@ -23,6 +26,7 @@
 import { resolve } from 'node:path';
 import { parseArgs } from 'node:util';
 import type { EvaluationReport } from '../src/evaluation/evaluationReport';
+import { FAMILY_SCENARIO_NAMES } from '../src/evaluation/heldoutFamilies';
 import { HELD_OUT_SCENARIOS, HELD_OUT_SEED_BASE, runHeldOut, type HeldOutProfileResult } from '../src/evaluation/heldoutEvaluation';
 import { formatHeldOutTable, formatHeldOutTakeTable, formatProfileSummary } from '../src/evaluation/heldoutTable';
 import { isInputError } from '../src/evaluation/evaluationCommand';
@@ -35,7 +39,7 @@ function fail(message: string): never {
   process.exit(2);
 }
 
-let values: { json?: boolean; filler?: string; option?: string[]; 'seed-base'?: string; scenarios?: string; profile?: string; 'without-truth'?: boolean; help?: boolean };
+let values: { json?: boolean; filler?: string; option?: string[]; 'seed-base'?: string; scenarios?: string; profile?: string; 'without-truth'?: boolean; families?: boolean; help?: boolean };
 try {
   ({ values } = parseArgs({
     options: {
@@ -46,6 +50,7 @@ try {
       scenarios: { type: 'string' },
       profile: { type: 'string' },
       'without-truth': { type: 'boolean' },
+      families: { type: 'boolean' },
       help: { type: 'boolean' },
     },
     strict: true,
@@ -54,7 +59,7 @@ try {
   fail((error as Error).message);
 }
 if (values.help) {
-  process.stdout.write('usage: npm run eval:heldout -- [--json] [--filler segments|hold] [--option NAME=VALUE ...] [--seed-base N] [--scenarios A,B] [--profile NAME|all] [--without-truth]\n');
+  process.stdout.write('usage: npm run eval:heldout -- [--json] [--filler segments|hold] [--option NAME=VALUE ...] [--seed-base N] [--scenarios A,B] [--profile NAME|all] [--without-truth] [--families]\n');
   process.exit(0);
 }
 const filler = values.filler ?? 'segments';
@@ -67,8 +72,10 @@ for (const option of values.option ?? []) {
 }
 const seedBase = values['seed-base'] === undefined ? HELD_OUT_SEED_BASE : Number(values['seed-base']);
 if (!(Number.isInteger(seedBase) && seedBase >= 0 && seedBase < 2 ** 31)) fail(`--seed-base ${values['seed-base']}: expected a whole number`);
-const scenarios = values.scenarios ? values.scenarios.split(',') : HELD_OUT_SCENARIOS;
-for (const scenario of scenarios) if (!HELD_OUT_SCENARIOS.includes(scenario)) fail(`--scenarios: unknown scenario ${scenario}; use ${HELD_OUT_SCENARIOS.join(', ')}`);
+const knownScenarios = [...HELD_OUT_SCENARIOS, ...FAMILY_SCENARIO_NAMES];
+const scenarios = values.scenarios ? values.scenarios.split(',') : values.families ? FAMILY_SCENARIO_NAMES : HELD_OUT_SCENARIOS;
+for (const scenario of scenarios) if (!knownScenarios.includes(scenario)) fail(`--scenarios: unknown scenario ${scenario}; use ${knownScenarios.join(', ')}`);
+if (values['without-truth'] && scenarios.some((scenario) => FAMILY_SCENARIO_NAMES.includes(scenario))) fail('the family scenarios need truth: leave out --without-truth');
 const profileArg = values.profile ?? DEFAULT_SENSOR_PROFILE;
 if (profileArg !== 'all' && !isSensorProfileName(profileArg)) fail(`--profile ${profileArg}: unknown sensor profile; use all or one of ${SENSOR_PROFILE_NAMES.join(', ')}`);
 const profiles: readonly SensorProfileName[] = profileArg === 'all' ? SENSOR_PROFILE_NAMES : [profileArg as SensorProfileName];

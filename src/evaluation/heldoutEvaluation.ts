@@ -13,6 +13,8 @@ import type { ReliabilityOptions } from '../synthesis/reliability/reliabilityOpt
 import { evaluateFilesWithTimes, loadDatabase } from './evaluationCommand';
 import { percentile } from '../math/statistics';
 import type { EvaluationReport } from './evaluationReport';
+import { applyFamilyScenario, FAMILY_SEED_OFFSET, isFamilyScenario } from './heldoutFamilies';
+import type { RecordedFrame } from '../recording/recordingTypes';
 
 /**
  * The held-out evaluation (`npm run eval:heldout`): the clips of people left out of the
@@ -144,6 +146,7 @@ export async function heldOutRecordings(
   log: (line: string) => void,
   kind: HeldOutRecordingKind = NITE2_WITH_TRUTH,
 ): Promise<string[]> {
+  if (isFamilyScenario(scenario)) return familyRecordings(paths, key, scenario, seedBase, log, kind);
   const scenarioIndex = HELD_OUT_SCENARIOS.indexOf(scenario);
   const folder = join(paths.cacheFolder, `heldout-${key}`);
   await mkdir(folder, { recursive: true });
@@ -161,6 +164,32 @@ export async function heldOutRecordings(
     const seconds = Math.min(HELD_OUT_SECONDS, (clip.frames - 1) / clip.fps);
     const recording = simulateRecording(clip, { scenario, profile: kind.profile, seed, durationSeconds: seconds, clipName, includeTruth: kind.includeTruth });
     await writeAtomically(file, formatSimulatedRecording(recording));
+  }
+  return files;
+}
+
+/**
+ * The recordings of a family scenario (heldoutFamilies.ts): the clean recordings of the same
+ * profile and seed base with the family's failures laid over them. They need truth (the
+ * failures move truth-relative); cached beside the others as `[PROFILE-]family-…-SEED.skel.jsonl`.
+ */
+async function familyRecordings(paths: HeldOutPaths, key: string, scenario: string, seedBase: number, log: (line: string) => void, kind: HeldOutRecordingKind): Promise<string[]> {
+  if (!kind.includeTruth) throw new RangeError(`the family scenario ${scenario} needs truth; run it without --without-truth`);
+  const clean = await heldOutRecordings(paths, key, 'clean', seedBase, log, kind);
+  const folder = join(paths.cacheFolder, `heldout-${key}`);
+  const prefix = kind.profile === DEFAULT_SENSOR_PROFILE ? '' : `${kind.profile}-`;
+  const files: string[] = [];
+  for (let c = 0; c < HELD_OUT_CLIPS.length; c++) {
+    const seed = seedBase + FAMILY_SEED_OFFSET + c;
+    const file = join(folder, `${prefix}${scenario}-${HELD_OUT_CLIPS[c]}-${seed}.skel.jsonl`);
+    files.push(file);
+    if (existsSync(file)) continue;
+    log(`eval:heldout: laying ${scenario} over ${HELD_OUT_CLIPS[c]} (${kind.profile}, seed ${seed})`);
+    const lines = (await readFile(clean[c], 'utf8')).trim().split('\n');
+    const frames = lines.slice(1).map((line) => JSON.parse(line) as RecordedFrame);
+    const fps = (JSON.parse(lines[0]) as { fps?: number }).fps ?? 30;
+    applyFamilyScenario(scenario, frames, seed, fps);
+    await writeAtomically(file, [lines[0], ...frames.map((frame) => JSON.stringify(frame))].join('\n') + '\n');
   }
   return files;
 }
