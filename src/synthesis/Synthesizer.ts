@@ -5,7 +5,7 @@ import { SENSABLE_BONE, SENSOR_SITE_OFFSETS } from '../skeleton/sensorMapping';
 import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { headingOf, removeHeading } from '../math/heading';
-import { copyQuaternionsFlat, multiplyInverseFirstFlat, multiplyInverseSecondFlat, multiplyQuaternionsFlat, quaternionToScaledAxis, scaledAxisToQuaternion } from '../math/quaternionLog';
+import { copyQuaternionsFlat, multiplyInverseFirstFlat, multiplyQuaternionsFlat } from '../math/quaternionLog';
 import { DEFAULT_SYNTHESIS_CONFIG, isValidConfigValue, MAX_DT, MAX_K, SYNTHESIS_CONFIG_RANGES, type SynthesisConfig } from './synthesisConfig';
 import { SOURCE_NEVER_SENSED, SOURCE_REPLACED, SOURCE_SENSOR } from './boneSource';
 import type { FillerProportions } from './poseFiller';
@@ -13,7 +13,7 @@ import type { CanonicalObservation } from './toCanonical';
 import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
-import { decayOffset } from './inertialization';
+import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
 import { FootLock } from './footLock';
 import { LimbReach } from './limbReach';
 import { ARM_HOLD_BONES, ARM_HOLD_HALF_LIFE, holdWeight, ReliablePoseHold } from './reliablePoseHold';
@@ -134,7 +134,6 @@ export class Synthesizer {
   private readonly previousRoot = new Float32Array(3);
   private readonly rootOffset = new Float32Array(3);
   private readonly rootVelocity = new Float32Array(3);
-  private readonly scratch = new Float32Array(8);
   private readonly databaseRoot = new Float32Array(6);
   /** Where the head bone must start for the head site to land on the sensed head, metres. */
   private readonly headTarget = new Float32Array(3);
@@ -252,7 +251,6 @@ export class Synthesizer {
   private targetsAndOutput(observation: CanonicalObservation, reliableJoints: Uint8Array, proportions: FillerProportions, continuous: boolean, dt: number): void {
     const sensed = observation.boneSensed;
     const halfLife = this.config.halfLife;
-    const s = this.scratch;
     const hips = BONE_INDEX.hips;
     const neckBone = BONE_INDEX.neck;
     // The segment's hips turn to the user's heading (or keep turning as the segment does).
@@ -315,10 +313,6 @@ export class Synthesizer {
       }
       const switched = key !== this.sourceKey[b] || (key !== SENSOR_KEY && !continuous);
       if (switched && this.steps > 0) {
-        // Where the output was going: the last output advanced by its own angular velocity.
-        multiplyInverseSecondFlat(this.rotations, o, this.previousOutput, o, s, 0);
-        quaternionToScaledAxis(s, 0, s, 4);
-        if (this.steps < 2) s[4] = s[5] = s[6] = 0;
         // Velocity of the new source over the last frame, when it has one.
         let hasTargetVelocity = false;
         if (key === SENSOR_KEY && this.sourceKey[b] === SENSOR_KEY) hasTargetVelocity = true;
@@ -336,18 +330,8 @@ export class Synthesizer {
           this.reliablePose.pull(b, this.previousTarget, o, holdWeight(this.reliablePose.age[b] - dt, ARM_HOLD_HALF_LIFE));
           hasTargetVelocity = true;
         }
-        // offset = log((exp(ω_out·dt)·out(t−1)) · target⁻¹)
-        scaledAxisToQuaternion(s, 4, s, 0);
-        multiplyQuaternionsFlat(s, 0, this.rotations, o, s, 0);
-        multiplyInverseSecondFlat(s, 0, this.target, o, s, 0);
-        quaternionToScaledAxis(s, 0, this.offsets, b * 3);
-        const fps = 1 / dt;
-        for (let c = 0; c < 3; c++) this.offsetVelocities[b * 3 + c] = s[4 + c] * fps;
-        if (hasTargetVelocity) {
-          multiplyInverseSecondFlat(this.target, o, this.previousTarget, o, s, 0);
-          quaternionToScaledAxis(s, 0, s, 4);
-          for (let c = 0; c < 3; c++) this.offsetVelocities[b * 3 + c] -= s[4 + c] * fps;
-        }
+        // The output keeps where it was going and its angular velocity (one output frame: none).
+        inertializeSwitch(this.rotations, this.steps > 1 ? this.previousOutput : null, this.target, hasTargetVelocity ? this.previousTarget : null, b, dt, this.offsets, this.offsetVelocities);
       } else if (this.steps > 0) {
         decayOffset(this.offsets, this.offsetVelocities, b * 3, 3, halfLife, dt);
       }
@@ -355,8 +339,7 @@ export class Synthesizer {
       copyQuaternionsFlat(this.target, o, this.previousTarget, o, 1);
       copyQuaternionsFlat(this.rotations, o, this.previousOutput, o, 1);
       // Output = exp(offset) · target.
-      scaledAxisToQuaternion(this.offsets, b * 3, s, 0);
-      multiplyQuaternionsFlat(s, 0, this.target, o, this.rotations, o);
+      applyOffset(this.offsets, this.target, b, this.rotations);
       if (sensed[b] && ARM_HOLD_BONES[b]) this.reliablePose.remember(b, this.rotations, o);
       if (parent < 0) copyQuaternionsFlat(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
