@@ -14,6 +14,7 @@ import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
 import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
+import { HeadingFilter } from './headingFilter';
 import { FootLock } from './footLock';
 import { LimbReach } from './limbReach';
 import { ARM_HOLD_BONES, ARM_HOLD_HALF_LIFE, holdWeight, ReliablePoseHold } from './reliablePoseHold';
@@ -21,8 +22,6 @@ import { AIM_CHILD, AIM_JOINT, aimBone } from './sensedDirections';
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
-/** Cutoff of the low-pass on a heading sensed from the shoulders alone, Hz. */
-const HEADING_CUTOFF = 1.5;
 /** How fast the floor estimate from the head and shoulders may sink, m/s (it rises at once). */
 const FLOOR_DECAY = 0.02;
 /**
@@ -65,6 +64,8 @@ const directionSwing = new Quaternion();
  *  - Root: the sensed hips when reliable; otherwise the body is hung under the sensed neck
  *    (x, z) with its height from the segment over an estimated floor (privacy mode, and a seated
  *    user's avatar stands); planted feet of the segment are locked with two-bone IK.
+ *  - The segment's hips turn to the sensed heading, low-passed when it comes from the shoulders
+ *    alone (headingFilter.ts).
  * All state is preallocated; step() allocates nothing.
  */
 export class Synthesizer {
@@ -92,15 +93,13 @@ export class Synthesizer {
   private readonly footLock = new FootLock();
   private readonly limbReach = new LimbReach(BONE_COUNT);
   private readonly reliablePose = new ReliablePoseHold();
+  private readonly headingFilter: HeadingFilter;
   private readonly fps: number;
   private segmentStop = 0;
   private lastFrame = -1;
   private lastMask = -1;
   private steps = 0;
   private floorKnown = false;
-  private outputHeading = 0;
-  private filteredHeading = 0;
-  private headingKnown = false;
   private neckAboveShoulders = 0;
   private neckSiteSamples = 0;
   /** The NiTE2 neck site's mean height over the shoulder sites in the database's motion, canonical metres. */
@@ -144,6 +143,7 @@ export class Synthesizer {
     this.connection = new ConnectionSearch(this.frames, CONNECTION_HISTORY);
     this.fps = database.fps;
     this.databaseNeckAboveShoulders = meanNeckAboveShoulders(this.frames);
+    this.headingFilter = new HeadingFilter(this.frames);
     this.config = { ...DEFAULT_SYNTHESIS_CONFIG };
     this.configure(config);
     this.reset();
@@ -168,7 +168,7 @@ export class Synthesizer {
     this.historyCount = 0;
     this.floorKnown = false;
     this.floorY = 0;
-    this.headingKnown = false;
+    this.headingFilter.reset();
     this.neckAboveShoulders = 0;
     this.neckSiteSamples = 0;
     this.sourceKey.fill(NO_KEY);
@@ -217,7 +217,7 @@ export class Synthesizer {
   /** Chooses the segment and frame to play (k-NN, then equation 4). */
   private select(observation: CanonicalObservation): void {
     const sensed = observation.boneSensed;
-    const heading = observation.headingSensed ? observation.heading : this.outputHeading;
+    const heading = observation.headingSensed ? observation.heading : this.headingFilter.outputHeading;
     let bones = 0;
     for (let b = 0; b < BONE_COUNT; b++) {
       this.mask[b] = sensed[b];
@@ -253,19 +253,10 @@ export class Synthesizer {
     const halfLife = this.config.halfLife;
     const hips = BONE_INDEX.hips;
     const neckBone = BONE_INDEX.neck;
+    const previousFrame = continuous ? this.lastFrame : -1;
     // The segment's hips turn to the user's heading (or keep turning as the segment does).
     const databaseHeading = headingOf(this.databaseLocal, hips * 4);
-    let wantedHeading = this.outputHeading;
-    if (observation.headingSensed && observation.boneSensed[hips]) wantedHeading = observation.heading;
-    else if (observation.headingSensed) {
-      // Heading from the shoulder line only (privacy mode): a 36 cm baseline turns the segment's
-      // hips, 18 cm wide, so its noise is low-passed (HEADING_CUTOFF) before it does.
-      if (!this.headingKnown) this.filteredHeading = observation.heading;
-      const alpha = 1 - Math.exp(-2 * Math.PI * HEADING_CUTOFF * dt);
-      this.filteredHeading += Math.atan2(Math.sin(observation.heading - this.filteredHeading), Math.cos(observation.heading - this.filteredHeading)) * alpha;
-      wantedHeading = this.filteredHeading;
-    }
-    else if (continuous && this.lastFrame >= 0) wantedHeading = this.outputHeading + (databaseHeading - this.frames.heading(this.lastFrame));
+    const wantedHeading = this.headingFilter.wanted(observation, databaseHeading, previousFrame, dt);
     removeHeading(this.databaseLocal, hips * 4, databaseHeading - wantedHeading, this.databaseLocal, hips * 4);
 
     // The output's joints as drawn so far (parents first): where each bone starts. A body hung
@@ -344,9 +335,7 @@ export class Synthesizer {
       if (parent < 0) copyQuaternionsFlat(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);
     }
-    this.outputHeading = headingOf(this.world, hips * 4);
-    this.headingKnown = observation.headingSensed;
-    if (!observation.headingSensed || observation.boneSensed[hips]) this.filteredHeading = this.outputHeading;
+    this.headingFilter.follow(observation, headingOf(this.world, hips * 4));
   }
 
   /**
