@@ -1,8 +1,8 @@
 import { Quaternion, Vector3 } from 'three';
-import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
-import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKinematics';
+import { BONE_COUNT, BONE_INDEX, BONE_PARENT, REST_END_SITES } from '../skeleton/canonicalSkeleton';
+import { forwardKinematics } from '../skeleton/forwardKinematics';
 import { SENSABLE_BONE, SENSOR_SITE_OFFSETS } from '../skeleton/sensorMapping';
-import { SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
+import { SENSOR_INDEX } from '../skeleton/sensorJoints';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { headingOf, removeHeading } from '../math/heading';
 import { copyQuaternionsFlat, multiplyInverseFirstFlat, multiplyQuaternionsFlat } from '../math/quaternionLog';
@@ -15,6 +15,7 @@ import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
 import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
 import { HeadingFilter } from './headingFilter';
+import { hangsFromNeck, RootAnchor } from './rootAnchor';
 import { FootLock } from './footLock';
 import { LimbReach } from './limbReach';
 import { ARM_HOLD_BONES, ARM_HOLD_HALF_LIFE, holdWeight, ReliablePoseHold } from './reliablePoseHold';
@@ -22,22 +23,6 @@ import { AIM_CHILD, AIM_JOINT, aimBone } from './sensedDirections';
 
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
-/** How fast the floor estimate from the head and shoulders may sink, m/s (it rises at once). */
-const FLOOR_DECAY = 0.02;
-/**
- * Weight of one frame in the floor estimate from the sensed feet (an EMA, ≈ 50 frames = 1.7 s
- * at 30 fps): a floor seen lower than the estimate is taken at once, a higher one slowly, so
- * one lifted foot does not raise the floor.
- */
-const FLOOR_FROM_FEET_RATE = 0.02;
-/** Height of the sensed foot joint (the ankle) above the floor for a person of canonical size, metres. */
-const ANKLE_HEIGHT = 0.08;
-/** Lowest hips height of a standing avatar, as a fraction of the standing hips height. */
-const STANDING_FRACTION = 0.95;
-/** Weight of one frame in the running mean of the sensed neck's height over the shoulders (≈ 3 s at 30 fps). */
-const NECK_SITE_RATE = 0.01;
-/** Every how many database frames the neck's height over the shoulders is measured at load. */
-const NECK_SITE_STRIDE = 8;
 const SENSOR_KEY = -2;
 const ORIGIN: readonly number[] = [0, 0, 0];
 const NO_KEY = -1;
@@ -63,7 +48,7 @@ const directionSwing = new Quaternion();
  *    pull halving every ARM_HOLD_HALF_LIFE (reliablePoseHold.ts).
  *  - Root: the sensed hips when reliable; otherwise the body is hung under the sensed neck
  *    (x, z) with its height from the segment over an estimated floor (privacy mode, and a seated
- *    user's avatar stands); planted feet of the segment are locked with two-bone IK.
+ *    user's avatar stands: rootAnchor.ts); planted feet of the segment are locked with two-bone IK.
  *  - The segment's hips turn to the sensed heading, low-passed when it comes from the shoulders
  *    alone (headingFilter.ts).
  * All state is preallocated; step() allocates nothing.
@@ -71,8 +56,8 @@ const directionSwing = new Quaternion();
 export class Synthesizer {
   /** [B×4] output local rotations (x,y,z,w). */
   readonly rotations = new Float32Array(BONE_COUNT * 4);
-  /** [3] output hips position, canonical metres. */
-  readonly rootPosition = new Float32Array(3);
+  /** [3] output hips position, canonical metres (the root anchor's, moved by the foot lock and limb reach). */
+  readonly rootPosition: Float32Array;
   /** [B] SOURCE_SENSOR / SOURCE_REPLACED / SOURCE_NEVER_SENSED. */
   readonly boneSource = new Uint8Array(BONE_COUNT);
   /** [B×3] output joint positions from the last step (with the person's proportions). */
@@ -81,8 +66,6 @@ export class Synthesizer {
   segment = -1;
   /** The database frame played this step. */
   frame = -1;
-  /** Estimated floor height (canonical y, metres). */
-  floorY = 0;
   /** Segment selections made so far (for tests and stats). */
   selections = 0;
 
@@ -93,17 +76,13 @@ export class Synthesizer {
   private readonly footLock = new FootLock();
   private readonly limbReach = new LimbReach(BONE_COUNT);
   private readonly reliablePose = new ReliablePoseHold();
+  private readonly rootAnchor: RootAnchor;
   private readonly headingFilter: HeadingFilter;
   private readonly fps: number;
   private segmentStop = 0;
   private lastFrame = -1;
   private lastMask = -1;
   private steps = 0;
-  private floorKnown = false;
-  private neckAboveShoulders = 0;
-  private neckSiteSamples = 0;
-  /** The NiTE2 neck site's mean height over the shoulder sites in the database's motion, canonical metres. */
-  private readonly databaseNeckAboveShoulders: number;
 
   private readonly candidates = new Int32Array(MAX_K);
   private readonly distances = new Float64Array(MAX_K);
@@ -127,13 +106,6 @@ export class Synthesizer {
   private readonly sourceKey = new Int32Array(BONE_COUNT).fill(NO_KEY);
   private readonly offsets = new Float32Array(BONE_COUNT * 3);
   private readonly offsetVelocities = new Float32Array(BONE_COUNT * 3);
-  private rootKey = NO_KEY;
-  private readonly rootTarget = new Float32Array(3);
-  private readonly previousRootTarget = new Float32Array(3);
-  private readonly previousRoot = new Float32Array(3);
-  private readonly rootOffset = new Float32Array(3);
-  private readonly rootVelocity = new Float32Array(3);
-  private readonly databaseRoot = new Float32Array(6);
   /** Where the head bone must start for the head site to land on the sensed head, metres. */
   private readonly headTarget = new Float32Array(3);
 
@@ -142,11 +114,17 @@ export class Synthesizer {
     this.search = new SegmentSearch(database);
     this.connection = new ConnectionSearch(this.frames, CONNECTION_HISTORY);
     this.fps = database.fps;
-    this.databaseNeckAboveShoulders = meanNeckAboveShoulders(this.frames);
+    this.rootAnchor = new RootAnchor(this.frames);
+    this.rootPosition = this.rootAnchor.position;
     this.headingFilter = new HeadingFilter(this.frames);
     this.config = { ...DEFAULT_SYNTHESIS_CONFIG };
     this.configure(config);
     this.reset();
+  }
+
+  /** Estimated floor height (canonical y, metres). */
+  get floorY(): number {
+    return this.rootAnchor.floorY;
   }
 
   /** Changes K, the half-life or privacy; takes effect on the next step. */
@@ -166,17 +144,11 @@ export class Synthesizer {
     this.lastMask = -1;
     this.steps = 0;
     this.historyCount = 0;
-    this.floorKnown = false;
-    this.floorY = 0;
+    this.rootAnchor.reset();
     this.headingFilter.reset();
-    this.neckAboveShoulders = 0;
-    this.neckSiteSamples = 0;
     this.sourceKey.fill(NO_KEY);
-    this.rootKey = NO_KEY;
     this.offsets.fill(0);
     this.offsetVelocities.fill(0);
-    this.rootOffset.fill(0);
-    this.rootVelocity.fill(0);
     this.footLock.reset();
     this.limbReach.reset();
     this.reliablePose.reset();
@@ -262,8 +234,8 @@ export class Synthesizer {
     // The output's joints as drawn so far (parents first): where each bone starts. A body hung
     // from the sensed neck (privacy mode) has its root only once hips…upperChest are known, so
     // until the neck it is drawn from the origin, aims nothing, and is moved under the neck then.
-    const hanging = this.hangsFromNeck(observation, reliableJoints);
-    if (!hanging) this.placeRoot(observation, reliableJoints, proportions, continuous, dt, ORIGIN, 0);
+    const hanging = hangsFromNeck(observation, reliableJoints);
+    if (!hanging) this.rootAnchor.place(observation, reliableJoints, proportions, this.frame, previousFrame, halfLife, dt, ORIGIN, 0);
     let aiming = !hanging;
     for (let c = 0; c < 3; c++) this.drawnJoints[c] = hanging ? 0 : this.rootPosition[c];
     for (let b = 0; b < BONE_COUNT; b++) {
@@ -271,7 +243,7 @@ export class Synthesizer {
       const o = b * 4;
       if (parent >= 0) drawnJoint(this.world, parent, proportions.offsets, b, this.drawnJoints);
       if (b === neckBone && hanging) {
-        this.placeRoot(observation, reliableJoints, proportions, continuous, dt, this.drawnJoints, neckBone * 3);
+        this.rootAnchor.place(observation, reliableJoints, proportions, this.frame, previousFrame, halfLife, dt, this.drawnJoints, neckBone * 3);
         // Bones 0…neck are exactly the neck's chain (hips, spine, chest, upperChest: parents first).
         for (let j = 0; j <= neckBone; j++) for (let c = 0; c < 3; c++) this.drawnJoints[j * 3 + c] += this.rootPosition[c];
         aiming = true;
@@ -363,108 +335,9 @@ export class Synthesizer {
     return frame >= 0 && clip >= 0 ? this.frames.database.clipRanges[clip * 2] : 0;
   }
 
-  /** The root is hung under the sensed neck this frame: the hips are not reliable, the neck is. */
-  private hangsFromNeck(observation: CanonicalObservation, reliable: Uint8Array): boolean {
-    return !(observation.rootSensed && observation.boneSensed[BONE_INDEX.hips]) && reliable[SENSOR_INDEX.neck] === 1;
-  }
-
-  /**
-   * Root position into rootPosition: sensed hips, or hung under the sensed neck over the floor;
-   * inertialized. `neckAboveRoot[neckIndex…+2]`: the neck joint relative to the root with this
-   * frame's hips…upperChest rotations and the person's proportions (metres; read only when hanging).
-   */
-  private placeRoot(observation: CanonicalObservation, reliable: Uint8Array, proportions: FillerProportions, continuous: boolean, dt: number, neckAboveRoot: ArrayLike<number>, neckIndex: number): void {
-    const scale = proportions.scale;
-    const root = this.rootTarget;
-    this.frames.root(this.frame, this.databaseRoot, 0);
-    const neck = SENSOR_INDEX.neck;
-    let key: number;
-    if (observation.rootSensed && observation.boneSensed[BONE_INDEX.hips]) {
-      root.set(observation.rootPosition);
-      key = SENSOR_KEY;
-      this.observeFloorFromFeet(observation, reliable, proportions);
-    } else if (reliable[neck]) {
-      const np = neck * 3;
-      root[0] = observation.jointPositions[np] - neckAboveRoot[neckIndex];
-      root[2] = observation.jointPositions[np + 2] - neckAboveRoot[neckIndex + 2];
-      // The body hangs from the sensed neck; the floor is where a standing person's feet would
-      // be: the highest such estimate seen lately (sitting lowers the neck, never raises it).
-      const standingRoot = REST_ROOT_POSITION[1] * scale;
-      const hung = observation.jointPositions[np + 1] - this.neckSiteHeight(observation, reliable, scale) - neckAboveRoot[neckIndex + 1];
-      const floorSeen = hung - standingRoot;
-      if (!this.floorKnown) {
-        this.floorY = floorSeen;
-        this.floorKnown = true;
-      } else {
-        this.floorY = Math.max(floorSeen, this.floorY - FLOOR_DECAY * dt);
-      }
-      // A seated (or crouching) user's avatar stands: the hips stay near standing height.
-      root[1] = Math.max(hung, this.floorY + standingRoot * STANDING_FRACTION);
-      key = SENSOR_KEY - 1;
-    } else {
-      // Nothing to anchor to: keep the last root and let the segment move it.
-      root.set(this.previousRootTarget);
-      if (continuous && this.lastFrame >= 0) {
-        this.frames.root(this.lastFrame, this.databaseRoot, 3);
-        root[0] += (this.databaseRoot[0] - this.databaseRoot[3]) * scale;
-        root[2] += (this.databaseRoot[2] - this.databaseRoot[5]) * scale;
-      }
-      root[1] = this.floorY + this.databaseRoot[1] * scale;
-      key = this.rootKey;
-    }
-    if (key !== this.rootKey && this.steps > 0) {
-      for (let c = 0; c < 3; c++) {
-        const velocity = this.steps > 1 ? (this.rootPosition[c] - this.previousRoot[c]) / dt : 0;
-        const targetVelocity = this.rootKey !== NO_KEY ? (root[c] - this.previousRootTarget[c]) / dt : 0;
-        this.rootOffset[c] = this.rootPosition[c] + velocity * dt - root[c];
-        this.rootVelocity[c] = velocity - targetVelocity;
-      }
-    } else if (this.steps > 0) {
-      decayOffset(this.rootOffset, this.rootVelocity, 0, 3, this.config.halfLife, dt);
-    }
-    this.rootKey = key;
-    this.previousRootTarget.set(root);
-    this.previousRoot.set(this.rootPosition);
-    for (let c = 0; c < 3; c++) this.rootPosition[c] = root[c] + this.rootOffset[c];
-  }
-
   /** Output joint positions and world rotations from the final rotations and root. */
   private place(proportions: FillerProportions): void {
     forwardKinematics(this.rotations, this.rootPosition, proportions.offsets, this.positions, this.world);
-  }
-
-  /**
-   * How far the tracker's neck joint sits above the skeleton's neck joint, metres: the sensed
-   * neck's height over the sensed shoulders (a running mean, NECK_SITE_RATE per frame) less what
-   * the database's motion gives for NiTE2's neck site (meanNeckAboveShoulders). Trackers put their
-   * neck anywhere from the shoulder line (MediaPipe) to halfway up the neck (Azure, 5 cm above
-   * NiTE2's: docs/sensor-profiles.md), while they all put the shoulders at the shoulder joints.
-   * Hung from Azure's neck, the held-out privacy lower body was 8 cm too high (docs/evaluation.md).
-   */
-  private neckSiteHeight(observation: CanonicalObservation, reliable: Uint8Array, scale: number): number {
-    const left = SENSOR_INDEX.leftShoulder;
-    const right = SENSOR_INDEX.rightShoulder;
-    const p = observation.jointPositions;
-    if (reliable[left] && reliable[right]) {
-      const above = p[SENSOR_INDEX.neck * 3 + 1] - (p[left * 3 + 1] + p[right * 3 + 1]) / 2;
-      if (this.neckSiteSamples === 0) this.neckAboveShoulders = above;
-      else this.neckAboveShoulders += (above - this.neckAboveShoulders) * Math.max(NECK_SITE_RATE, 1 / (this.neckSiteSamples + 1));
-      this.neckSiteSamples++;
-    }
-    return this.neckSiteSamples > 0 ? this.neckAboveShoulders - this.databaseNeckAboveShoulders * scale : 0;
-  }
-
-  /** With the legs sensed the floor is under the feet. */
-  private observeFloorFromFeet(observation: CanonicalObservation, reliable: Uint8Array, proportions: FillerProportions): void {
-    const left = SENSOR_INDEX.leftFoot;
-    const right = SENSOR_INDEX.rightFoot;
-    if (!reliable[left] && !reliable[right]) return;
-    let lowest = Infinity;
-    if (reliable[left]) lowest = Math.min(lowest, observation.jointPositions[left * 3 + 1]);
-    if (reliable[right]) lowest = Math.min(lowest, observation.jointPositions[right * 3 + 1]);
-    const seen = lowest - ANKLE_HEIGHT * proportions.scale;
-    this.floorY = this.floorKnown ? Math.min(this.floorY + FLOOR_FROM_FEET_RATE * (seen - this.floorY), seen) : seen;
-    this.floorKnown = true;
   }
 
   private applyFootLock(observation: CanonicalObservation, proportions: FillerProportions, dt: number): void {
@@ -508,27 +381,4 @@ function drawnJoint(world: Float32Array, parent: number, offsets: Float32Array, 
   parentRotation.fromArray(world as unknown as number[], parent * 4);
   jointOffset.fromArray(offsets as unknown as number[], bone * 3).applyQuaternion(parentRotation);
   for (let c = 0; c < 3; c++) positions[bone * 3 + c] = positions[parent * 3 + c] + jointOffset.getComponent(c);
-}
-
-/**
- * Mean height (canonical metres) of the NiTE2 neck site over the midpoint of the two shoulder
- * sites in the database's frames (every NECK_SITE_STRIDE-th, canonical proportions): the
- * mocap's clavicles lift the shoulders, so this is not the rest pose's 2 cm. Allocates (load time).
- */
-function meanNeckAboveShoulders(frames: DatabaseFrames): number {
-  const local = new Float32Array(BONE_COUNT * 4);
-  const positions = new Float32Array(BONE_COUNT * 3);
-  const world = new Float32Array(BONE_COUNT * 4);
-  const joints = new Float32Array(SENSOR_JOINT_COUNT * 3);
-  const J = SENSOR_INDEX;
-  let sum = 0;
-  let count = 0;
-  for (let f = 0; f < frames.database.frames; f += NECK_SITE_STRIDE) {
-    frames.local(f, local);
-    forwardKinematics(local, ORIGIN, REST_OFFSETS, positions, world);
-    sensorJointPositions(positions, world, joints);
-    sum += joints[J.neck * 3 + 1] - (joints[J.leftShoulder * 3 + 1] + joints[J.rightShoulder * 3 + 1]) / 2;
-    count++;
-  }
-  return count > 0 ? sum / count : 0;
 }
