@@ -4,7 +4,7 @@ import { BodyProportions } from '../synthesis/bodyProportions';
 import type { SensorFrame } from '../synthesis/sensorFrame';
 import type { BaselineMethod } from './BaselineMethod';
 
-/** Cutoff of the low-pass on the shoulder line's heading, Hz (the synthesis's, Synthesizer.ts). */
+/** Cutoff of the low-pass on the shoulder line's heading, Hz (the synthesis's HEADING_CUTOFF, headingFilter.ts). */
 export const STANDING_HEADING_CUTOFF = 1.5;
 /** Frame time assumed between frames, seconds (the recordings' 30 fps). */
 const FRAME_SECONDS = 1 / 30;
