@@ -11,6 +11,7 @@ import { ReliabilityEstimator } from './reliability/ReliabilityEstimator';
 import type { ReliabilityOptions } from './reliability/reliabilityOptions';
 import { createSensorFrame, type SensorFrame } from './sensorFrame';
 import { JointSmoothing, type JointSmoothingSettings } from './jointSmoothing';
+import { NoiseLevel, REFERENCE_JITTER } from './noiseLevel';
 import { SensorSites } from './sensorSites';
 import { Synthesizer } from './Synthesizer';
 import { createCanonicalObservation, toCanonical, type CanonicalObservation } from './toCanonical';
@@ -43,10 +44,13 @@ export interface PipelineOptions {
  * Smoothing of the reliable joints before they drive the pose (positions in mm, so beta is in
  * Hz per mm/s). Sensor noise grows with distance, and its third difference (the jitter metric)
  * is ten to twenty times that of real motion. Two smoothings of the same joints:
- *  - OUTPUT_SMOOTHING drives the pose: a causal quadratic fit over the last 17 samples (0.57 s)
- *    follows any motion of constant acceleration with no lag, and three light One Euro stages
- *    (6 Hz still, +10 Hz per m/s) take out the residue the fit leaves. The output lags the
- *    truth by 1 frame where three 2 Hz stages lagged it by 2–2.25.
+ *  - OUTPUT_SMOOTHING drives the pose: a causal quadratic fit over the last 9 samples (0.3 s)
+ *    follows any motion of constant acceleration with no lag, and two One Euro stages (1 Hz
+ *    still, +20 Hz per m/s at the reference noise) take out the residue the fit leaves. The
+ *    stages' cutoffs follow the sensor's noise on this person (noiseLevel.ts, NOISE_RESPONSE):
+ *    a fixed smoothing good for the quieter draws (clean jitter 1.3–1.4 × the truth's) let
+ *    1.9 × through on the noisier ones, and one heavy enough for those lagged the quiet ones
+ *    and cost 3 mm everywhere. It lags the truth by ½–¾ frame.
  *  - SELECTION_SMOOTHING only chooses the segments (the k-NN query and the connection cost):
  *    three One Euro stages at 2 Hz (+4 Hz per m/s). A query with less noise finds segments that
  *    fill the unreliable bones better.
@@ -64,6 +68,12 @@ export const SELECTION_SMOOTHING: Readonly<JointSmoothingSettings> = Object.free
   oneEuro: Object.freeze({ minCutoff: 2, beta: 0.004, derivativeCutoff: 1 }),
   stages: 3,
 });
+
+/**
+ * How the output smoothing follows the sensor's noise (noiseLevel.ts): its One Euro cutoffs are
+ * scaled by (REFERENCE_JITTER / estimated input jitter)^exponent, within [min, max].
+ */
+export const NOISE_RESPONSE = Object.freeze({ exponent: 2, min: 0.2, max: 2 });
 
 /** Frame interval assumed for the first frame and after a gap, seconds (NiTE2 runs at 30 fps). */
 const DEFAULT_DT = 1 / 30;
@@ -103,6 +113,8 @@ export class SynthesisPipeline {
   private lastT = Number.NaN;
   private readonly smoothed: SensorFrame = createSensorFrame();
   private readonly smoothing = new JointSmoothing(SENSOR_JOINT_COUNT, OUTPUT_SMOOTHING);
+  /** The sensor's noise on this person (noiseLevel.ts); the output smoothing follows it. */
+  readonly noise = new NoiseLevel();
   private readonly selectionFrame: SensorFrame = createSensorFrame();
   private readonly selectionSmoothing = new JointSmoothing(SENSOR_JOINT_COUNT, SELECTION_SMOOTHING);
   private readonly selectionObservation: CanonicalObservation = createCanonicalObservation();
@@ -134,6 +146,7 @@ export class SynthesisPipeline {
     this.reliability.reset();
     this.filler.reset();
     this.smoothing.reset();
+    this.noise.reset();
     this.selectionSmoothing.reset();
     this.sites.reset();
     this.lastT = Number.NaN;
@@ -156,6 +169,9 @@ export class SynthesisPipeline {
     const judged = performance.now();
 
     // The reliable joints, smoothed, drive the pose; a joint that was not reliable restarts its filters.
+    this.noise.update(frame.positions, this.reliable, dt);
+    const response = Math.pow(REFERENCE_JITTER / Math.max(this.noise.jitter, 1), NOISE_RESPONSE.exponent);
+    this.smoothing.setCutoffScale(Math.min(NOISE_RESPONSE.max, Math.max(NOISE_RESPONSE.min, response)));
     smoothInto(this.smoothed, frame, this.reliable, this.smoothing, dt);
     smoothInto(this.selectionFrame, frame, this.reliable, this.selectionSmoothing, dt);
     toCanonical(this.smoothed, this.reliable, this.reliableObservation);

@@ -13,6 +13,7 @@ import type { CanonicalObservation } from './toCanonical';
 import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
+import { FILLED_LOW_PASS_BONE, FILLED_LOW_PASS_HZ, lowPassRotation } from './filledLowPass';
 import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
 import { HeadingFilter } from './headingFilter';
 import { hangsFromNeck, RootAnchor } from './rootAnchor';
@@ -303,6 +304,8 @@ export class Synthesizer {
       copyQuaternionsFlat(this.rotations, o, this.previousOutput, o, 1);
       // Output = exp(offset) · target.
       applyOffset(this.offsets, this.target, b, this.rotations);
+      // Filled trunk and legs move no faster than a person who stands (filledLowPass.ts).
+      if (!sensed[b] && FILLED_LOW_PASS_BONE[b] === 1 && this.steps > 0) lowPassRotation(this.previousOutput, this.rotations, b, FILLED_LOW_PASS_HZ, dt);
       if (sensed[b] && ARM_HOLD_BONES[b]) this.reliablePose.remember(b, this.rotations, o);
       if (parent < 0) copyQuaternionsFlat(this.rotations, o, this.world, o, 1);
       else multiplyQuaternionsFlat(this.world, parent * 4, this.rotations, o, this.world, o);

@@ -21,9 +21,23 @@ export class JointSmoothing {
   /** Time of the samples for the polynomial fit, seconds since the last reset. */
   private seconds = 0;
 
+  private readonly oneEuro: OneEuroSettings;
+
   constructor(points: number, settings: JointSmoothingSettings) {
+    this.oneEuro = { ...settings.oneEuro };
     this.polynomial = settings.polynomial === null ? null : new CausalPolynomialFilter(points, settings.polynomial);
     this.stages = Array.from({ length: settings.stages }, () => new OneEuroFilter(points, { ...settings.oneEuro }));
+  }
+
+  /**
+   * Scales the One Euro stages' cutoffs (minCutoff and beta) by `scale` from their settings:
+   * below 1 smooths more (a noisier sensor), above 1 less.
+   */
+  setCutoffScale(scale: number): void {
+    for (const stage of this.stages) {
+      stage.settings.minCutoff = this.oneEuro.minCutoff * scale;
+      stage.settings.beta = this.oneEuro.beta * scale;
+    }
   }
 
   /** Forgets every joint. */

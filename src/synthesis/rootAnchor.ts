@@ -154,9 +154,11 @@ export class RootAnchor {
     if (key !== this.rootKey && this.placed > 0) {
       for (let c = 0; c < 3; c++) {
         const velocity = this.placed > 1 ? (position[c] - this.previousRoot[c]) / dt : 0;
-        const targetVelocity = this.rootKey !== NO_KEY ? (root[c] - this.previousRootTarget[c]) / dt : 0;
+        // The new source has no velocity of its own yet: its last target belongs to the old
+        // source, and their difference (the jump between the two) read as a velocity threw the
+        // hips backwards for a frame and then past the target. The offset carries the output's velocity.
         this.rootOffset[c] = position[c] + velocity * dt - root[c];
-        this.rootVelocity[c] = velocity - targetVelocity;
+        this.rootVelocity[c] = velocity;
       }
     } else if (this.placed > 0) {
       decayOffset(this.rootOffset, this.rootVelocity, 0, 3, halfLife, dt);

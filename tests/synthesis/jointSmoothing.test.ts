@@ -27,9 +27,10 @@ function sweep(frames: number): { truth: Float64Array[]; noisy: Float64Array[] }
   return { truth, noisy };
 }
 
-function run(settings: typeof OUTPUT_SMOOTHING): { lag: number; jitterKept: number } {
+function run(settings: typeof OUTPUT_SMOOTHING, cutoffScale = 1): { lag: number; jitterKept: number } {
   const { truth, noisy } = sweep(600);
   const smoothing = new JointSmoothing(15, settings);
+  smoothing.setCutoffScale(cutoffScale);
   const lag = new LagAccumulator();
   const used = new Uint8Array(15).fill(1);
   const out = new Float32Array(45);
@@ -56,6 +57,18 @@ describe('JointSmoothing', () => {
     expect(output.jitterKept).toBeLessThan(0.35);
     // The heavier selection smoothing lags more: the two are not the same filter.
     expect(run(SELECTION_SMOOTHING).lag).toBeGreaterThan(output.lag);
+  });
+
+  it('must smooth more with its cutoffs scaled down (a noisier sensor) and come back when scaled up again', () => {
+    const plain = run(OUTPUT_SMOOTHING);
+    const noisy = run(OUTPUT_SMOOTHING, 0.3);
+    expect(noisy.jitterKept).toBeLessThan(plain.jitterKept * 0.7);
+    expect(noisy.lag).toBeGreaterThanOrEqual(plain.lag);
+    const smoothing = new JointSmoothing(15, OUTPUT_SMOOTHING);
+    smoothing.setCutoffScale(0.3);
+    smoothing.setCutoffScale(1);
+    // The settings it was made with are not changed by scaling.
+    expect(OUTPUT_SMOOTHING.oneEuro.minCutoff).toBe(1);
   });
 
   it('must pass a joint that is not reliable through unchanged and restart it', () => {

@@ -104,6 +104,23 @@ describe('rootAnchor', () => {
     expect((xs[9] - xs[8]) / dt).toBeCloseTo(speed, 4);
   });
 
+  it('must not throw the hips back or past the new source after a switch between sources 10 cm apart', () => {
+    // Still hips, then the neck hangs the body 10 cm further on: the hips glide there.
+    const dt = 1 / 30;
+    const anchor = new RootAnchor(frames);
+    for (let i = 0; i < 10; i++) anchor.place(sensedHips([0, 1, -2], 0.08), HIPS_AND_FEET, CANONICAL_PROPORTIONS, 0, -1, HALF_LIFE, dt, [0, 0, 0], 0);
+    const start = anchor.position[0];
+    let previous = start;
+    for (let i = 0; i < 60; i++) {
+      anchor.place(sensedNeck([0.1, 1.5, -2]), NECK, CANONICAL_PROPORTIONS, 0, -1, HALF_LIFE, dt, NECK_ABOVE_ROOT, 0);
+      const x = anchor.position[0];
+      expect(x).toBeGreaterThanOrEqual(previous - 1e-6);
+      expect(x).toBeLessThanOrEqual(start + 0.1 + 1e-3);
+      previous = x;
+    }
+    expect(previous).toBeCloseTo(start + 0.1, 2);
+  });
+
   it('must decay the offset of a switch to the target over a few half-lives', () => {
     const dt = 1 / 30;
     const anchor = new RootAnchor(frames);
