@@ -72,7 +72,7 @@ export interface ReliabilityOptions {
 
 /** Defaults (docs/reliability.md, "How the thresholds were chosen"). */
 export const DEFAULT_RELIABILITY_OPTIONS: Readonly<ReliabilityOptions> = Object.freeze({
-  candidateConfidence: 0.75,
+  candidateConfidence: 0.6,
   speedMargin: 3,
   accelerationMargin: 6,
   speedNoiseSigmas: 3,
