@@ -13,6 +13,7 @@ import type { CanonicalObservation } from './toCanonical';
 import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
+import { FEATURE_COUNT, NeckTrajectory, restNeckHeight, segmentTrajectoryFeatures, TRAJECTORY_JOINT } from './neckTrajectory';
 import { FILLED_LOW_PASS_BONE, FILLED_LOW_PASS_HZ, lowPassRotation } from './filledLowPass';
 import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
 import { HeadingFilter } from './headingFilter';
@@ -22,6 +23,14 @@ import { LimbReach } from './limbReach';
 import { ARM_HOLD_BONES, ARM_HOLD_HALF_LIFE, holdWeight, ReliablePoseHold } from './reliablePoseHold';
 import { AIM_CHILD, AIM_JOINT, aimBone } from './sensedDirections';
 
+/**
+ * Weight of the trajectory features against the rotation distance when the hips are not sensed
+ * (neckTrajectory.ts), and how many candidates are drawn per one kept. Chosen on seed base 2000
+ * from 0, 0.3, 1, 3 (privacy lower body, mean over the profiles: 136.8, 137.9, 136.0, 136.6 mm);
+ * at 1000, 145.1 → 142.4 mm (docs/evaluation.md, "Privacy mode").
+ */
+export const TRAJECTORY_WEIGHT = 1;
+export const TRAJECTORY_CANDIDATES = 3;
 /** Output frames of history compared by the connection cost (d of equation 4). */
 export const CONNECTION_HISTORY = 5;
 const SENSOR_KEY = -2;
@@ -109,6 +118,13 @@ export class Synthesizer {
   private readonly offsetVelocities = new Float32Array(BONE_COUNT * 3);
   /** Where the head bone must start for the head site to land on the sensed head, metres. */
   private readonly headTarget = new Float32Array(3);
+  /** [S×F] and [F]: the segments' trajectory features and their spread (neckTrajectory.ts). */
+  private readonly segmentFeatures: Float32Array;
+  private readonly featureSpread: Float32Array;
+  private readonly neckTrajectory = new NeckTrajectory();
+  private readonly queryFeatures = new Float32Array(FEATURE_COUNT);
+  private readonly costs = new Float64Array(MAX_K);
+  private readonly standingNeckHeight = restNeckHeight();
 
   constructor(database: SegmentDatabase, config: Partial<SynthesisConfig> = {}) {
     this.frames = new DatabaseFrames(database);
@@ -118,6 +134,9 @@ export class Synthesizer {
     this.rootAnchor = new RootAnchor(this.frames);
     this.rootPosition = this.rootAnchor.position;
     this.headingFilter = new HeadingFilter(this.frames);
+    const trajectory = segmentTrajectoryFeatures(this.frames);
+    this.segmentFeatures = trajectory.features;
+    this.featureSpread = trajectory.spread;
     this.config = { ...DEFAULT_SYNTHESIS_CONFIG };
     this.configure(config);
     this.reset();
@@ -151,6 +170,7 @@ export class Synthesizer {
     this.offsets.fill(0);
     this.offsetVelocities.fill(0);
     this.footLock.reset();
+    this.neckTrajectory.reset();
     this.limbReach.reset();
     this.reliablePose.reset();
     for (let b = 0; b < BONE_COUNT; b++) {
@@ -169,6 +189,10 @@ export class Synthesizer {
     const sensed = observation.boneSensed;
     let mask = 0;
     for (let b = 0; b < BONE_COUNT; b++) if (sensed[b]) mask |= 1 << b;
+    if (reliableJoints[TRAJECTORY_JOINT] === 1) {
+      const heading = selection.headingSensed ? selection.heading : this.headingFilter.outputHeading;
+      this.neckTrajectory.push(selection.jointPositions, TRAJECTORY_JOINT * 3, heading, this.rootAnchor.floorY, proportions.scale, this.standingNeckHeight, dt);
+    } else this.neckTrajectory.interrupt();
     if (this.segment < 0 || this.frame >= this.segmentStop || mask !== this.lastMask) this.select(selection);
     this.lastMask = mask;
 
@@ -210,7 +234,12 @@ export class Synthesizer {
         this.mask.fill(1);
       }
     }
-    const found = this.search.nearest(this.query, this.mask, this.knnWeights, this.config.k, this.candidates, this.distances);
+    // Without sensed hips (privacy mode) the rotations say little about the legs: more candidates
+    // are drawn and ranked by what the neck does over time as well (neckTrajectory.ts).
+    const useTrajectory = TRAJECTORY_WEIGHT > 0 && !sensed[BONE_INDEX.hips] && this.neckTrajectory.features(this.queryFeatures);
+    const k = useTrajectory ? Math.min(MAX_K, this.config.k * TRAJECTORY_CANDIDATES) : this.config.k;
+    let found = this.search.nearest(this.query, this.mask, this.knnWeights, k, this.candidates, this.distances);
+    if (useTrajectory) found = this.rankByTrajectory(found);
     this.connection.best(this.candidates, found, this.history, this.historyCount, this.connectionWeights, this.result);
     const segment = this.result.segment >= 0 ? this.result.segment : this.candidates[0] ?? 0;
     const ranges = this.frames.database.segmentRanges;
@@ -218,6 +247,38 @@ export class Synthesizer {
     this.segmentStop = ranges[segment * 3 + 1];
     this.frame = this.result.frame >= 0 ? this.result.frame : ranges[segment * 3];
     this.selections++;
+  }
+
+  /**
+   * Re-ranks the `found` candidates by rotation distance (over its mean) plus TRAJECTORY_WEIGHT ×
+   * the normalised squared distance of their trajectory features from the query's, and keeps the
+   * best config.k in this.candidates (insertion sort: at most MAX_K). Returns how many are kept.
+   */
+  private rankByTrajectory(found: number): number {
+    let mean = 0;
+    for (let i = 0; i < found; i++) mean += this.distances[i];
+    mean = found > 0 ? mean / found : 1;
+    for (let i = 0; i < found; i++) {
+      const s = this.candidates[i];
+      let feature = 0;
+      for (let f = 0; f < FEATURE_COUNT; f++) feature += ((this.segmentFeatures[s * FEATURE_COUNT + f] - this.queryFeatures[f]) / this.featureSpread[f]) ** 2;
+      this.costs[i] = (mean > 0 ? this.distances[i] / mean : 0) + TRAJECTORY_WEIGHT * feature;
+    }
+    for (let i = 1; i < found; i++) {
+      const cost = this.costs[i];
+      const segment = this.candidates[i];
+      const distance = this.distances[i];
+      let j = i - 1;
+      for (; j >= 0 && this.costs[j] > cost; j--) {
+        this.costs[j + 1] = this.costs[j];
+        this.candidates[j + 1] = this.candidates[j];
+        this.distances[j + 1] = this.distances[j];
+      }
+      this.costs[j + 1] = cost;
+      this.candidates[j + 1] = segment;
+      this.distances[j + 1] = distance;
+    }
+    return Math.min(found, this.config.k);
   }
 
   /** Per-bone targets (sensor or segment), inertialized at switches, into rotations/world. */

@@ -1,0 +1,162 @@
+import { BONE_COUNT, BONE_INDEX, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
+import { forwardKinematics } from '../skeleton/forwardKinematics';
+import { SENSOR_INDEX } from '../skeleton/sensorJoints';
+import { headingOf } from '../math/heading';
+import type { DatabaseFrames } from './databaseFrames';
+
+/**
+ * What the upper body does over time, as motion matching's trajectory features
+ * (notes/motion-matching.md), for choosing the segment that fills a body the sensor does not
+ * show (privacy mode: only head, neck, shoulders and arms arrive):
+ *   0, 1  the neck's horizontal velocity in the body's heading frame (forward, left), m/s;
+ *   2     the neck's height over the floor as a fraction of its standing height (1 standing,
+ *         about 0.6 seated or crouching).
+ * Per segment of the database: the mean over its frames (canonical proportions, the clip's own
+ * floor). Each feature is normalised by its spread over the segments (Holden's scheme: every
+ * group counts alike whatever its units). The query is the sensed neck over the last
+ * WINDOW_SECONDS. Layouts: segment features [S×F], spread [F].
+ */
+export const FEATURE_COUNT = 3;
+/** Span over which the query's neck velocity is measured, seconds (the motion of about one step). */
+export const WINDOW_SECONDS = 0.5;
+/** Frames of neck history kept (WINDOW_SECONDS at up to 60 fps). */
+const HISTORY = 32;
+
+const NECK = BONE_INDEX.neck;
+
+/** Height of the neck joint over the floor in the rest pose, canonical metres. */
+export function restNeckHeight(): number {
+  const positions = new Float32Array(BONE_COUNT * 3);
+  const world = new Float32Array(BONE_COUNT * 4);
+  const rotations = new Float32Array(BONE_COUNT * 4);
+  for (let b = 0; b < BONE_COUNT; b++) rotations[b * 4 + 3] = 1;
+  forwardKinematics(rotations, REST_ROOT_POSITION, REST_OFFSETS, positions, world);
+  return positions[NECK * 3 + 1];
+}
+
+/** Trajectory features of every segment [S×F] and their spread [F] (standard deviation, at least 1e-3). Allocates (load time). */
+export function segmentTrajectoryFeatures(frames: DatabaseFrames): { features: Float32Array; spread: Float32Array } {
+  const database = frames.database;
+  const count = database.frames;
+  const local = new Float32Array(BONE_COUNT * 4);
+  const world = new Float32Array(BONE_COUNT * 4);
+  const positions = new Float32Array(BONE_COUNT * 3);
+  const root = new Float32Array(3);
+  const neck = new Float32Array(count * 3);
+  const heading = new Float32Array(count);
+  for (let f = 0; f < count; f++) {
+    frames.local(f, local);
+    frames.root(f, root);
+    forwardKinematics(local, root, REST_OFFSETS, positions, world);
+    for (let c = 0; c < 3; c++) neck[f * 3 + c] = positions[NECK * 3 + c];
+    heading[f] = headingOf(world, 0);
+  }
+  const standing = restNeckHeight();
+  const segments = database.segmentRanges.length / 3;
+  const features = new Float32Array(segments * FEATURE_COUNT);
+  for (let s = 0; s < segments; s++) {
+    const start = database.segmentRanges[s * 3];
+    const stop = database.segmentRanges[s * 3 + 1];
+    const clip = database.segmentRanges[s * 3 + 2];
+    const clipStart = clip >= 0 ? database.clipRanges[clip * 2] : start;
+    const clipStop = clip >= 0 ? database.clipRanges[clip * 2 + 1] : stop;
+    let forward = 0;
+    let left = 0;
+    let height = 0;
+    let n = 0;
+    for (let f = start; f < stop; f++) {
+      const a = Math.max(clipStart, f - 1);
+      const b = Math.min(clipStop - 1, f + 1);
+      if (b > a) {
+        const vx = ((neck[b * 3] - neck[a * 3]) * database.fps) / (b - a);
+        const vz = ((neck[b * 3 + 2] - neck[a * 3 + 2]) * database.fps) / (b - a);
+        forward += bodyForward(vx, vz, heading[f]);
+        left += bodyLeft(vx, vz, heading[f]);
+      }
+      height += neck[f * 3 + 1] / standing;
+      n++;
+    }
+    features[s * FEATURE_COUNT] = n > 0 ? forward / n : 0;
+    features[s * FEATURE_COUNT + 1] = n > 0 ? left / n : 0;
+    features[s * FEATURE_COUNT + 2] = n > 0 ? height / n : 1;
+  }
+  const spread = new Float32Array(FEATURE_COUNT);
+  for (let k = 0; k < FEATURE_COUNT; k++) {
+    let mean = 0;
+    for (let s = 0; s < segments; s++) mean += features[s * FEATURE_COUNT + k];
+    mean /= Math.max(1, segments);
+    let variance = 0;
+    for (let s = 0; s < segments; s++) variance += (features[s * FEATURE_COUNT + k] - mean) ** 2;
+    spread[k] = Math.max(1e-3, Math.sqrt(variance / Math.max(1, segments)));
+  }
+  return { features, spread };
+}
+
+/** Forward component (along the heading) of a horizontal velocity; heading 0 faces +z. */
+function bodyForward(vx: number, vz: number, heading: number): number {
+  return vx * Math.sin(heading) + vz * Math.cos(heading);
+}
+
+/** Left component (the body's +x at heading 0) of a horizontal velocity. */
+function bodyLeft(vx: number, vz: number, heading: number): number {
+  return vx * Math.cos(heading) - vz * Math.sin(heading);
+}
+
+/**
+ * The query side: the sensed neck over the last WINDOW_SECONDS. `push` once per frame with the
+ * neck (canonical metres, the smoothed reliable joint), the body heading, the floor and the
+ * person's scale; `features` then gives the query [F] once WINDOW_SECONDS of neck are held.
+ * Preallocated; allocates nothing per frame.
+ */
+export class NeckTrajectory {
+  private readonly positions = new Float64Array(HISTORY * 3);
+  private readonly times = new Float64Array(HISTORY);
+  private count = 0;
+  private newest = -1;
+  private clock = 0;
+  private heading = 0;
+  private height = 1;
+
+  reset(): void {
+    this.count = 0;
+    this.newest = -1;
+    this.clock = 0;
+  }
+
+  /** Forgets the history (the neck was not reliable). */
+  interrupt(): void {
+    this.count = 0;
+  }
+
+  push(neck: ArrayLike<number>, neckIndex: number, heading: number, floorY: number, scale: number, standingNeckHeight: number, dt: number): void {
+    this.clock += dt;
+    this.newest = (this.newest + 1) % HISTORY;
+    for (let c = 0; c < 3; c++) this.positions[this.newest * 3 + c] = neck[neckIndex + c];
+    this.times[this.newest] = this.clock;
+    this.count = Math.min(HISTORY, this.count + 1);
+    this.heading = heading;
+    this.height = (neck[neckIndex + 1] - floorY) / Math.max(1e-3, standingNeckHeight * scale);
+  }
+
+  /** Writes the query features into out [F]; false until WINDOW_SECONDS of neck are held. */
+  features(out: Float32Array): boolean {
+    if (this.count < 2) return false;
+    let oldest = this.newest;
+    for (let i = 1; i < this.count; i++) {
+      const index = (this.newest - i + HISTORY) % HISTORY;
+      oldest = index;
+      if (this.clock - this.times[index] >= WINDOW_SECONDS) break;
+    }
+    const span = this.clock - this.times[oldest];
+    if (span < WINDOW_SECONDS * 0.9) return false;
+    const vx = (this.positions[this.newest * 3] - this.positions[oldest * 3]) / span;
+    const vz = (this.positions[this.newest * 3 + 2] - this.positions[oldest * 3 + 2]) / span;
+    out[0] = bodyForward(vx, vz, this.heading);
+    out[1] = bodyLeft(vx, vz, this.heading);
+    out[2] = this.height;
+    return true;
+  }
+}
+
+/** The sensor joint the trajectory follows. */
+export const TRAJECTORY_JOINT = SENSOR_INDEX.neck;
