@@ -13,7 +13,7 @@ import type { CanonicalObservation } from './toCanonical';
 import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
-import { FEATURE_COUNT, NeckTrajectory, restNeckHeight, segmentTrajectoryFeatures, TRAJECTORY_JOINT } from './neckTrajectory';
+import { FEATURE_COUNT, NeckTrajectory, rankByTrajectory, restNeckHeight, segmentTrajectoryFeatures, TRAJECTORY_JOINT } from './neckTrajectory';
 import { FILLED_LOW_PASS_BONE, FILLED_LOW_PASS_HZ, lowPassRotation } from './filledLowPass';
 import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
 import { HeadingFilter } from './headingFilter';
@@ -239,7 +239,7 @@ export class Synthesizer {
     const useTrajectory = TRAJECTORY_WEIGHT > 0 && !sensed[BONE_INDEX.hips] && this.neckTrajectory.features(this.queryFeatures);
     const k = useTrajectory ? Math.min(MAX_K, this.config.k * TRAJECTORY_CANDIDATES) : this.config.k;
     let found = this.search.nearest(this.query, this.mask, this.knnWeights, k, this.candidates, this.distances);
-    if (useTrajectory) found = this.rankByTrajectory(found);
+    if (useTrajectory) found = rankByTrajectory(this.candidates, this.distances, this.costs, found, this.config.k, this.segmentFeatures, this.featureSpread, this.queryFeatures, TRAJECTORY_WEIGHT);
     this.connection.best(this.candidates, found, this.history, this.historyCount, this.connectionWeights, this.result);
     const segment = this.result.segment >= 0 ? this.result.segment : this.candidates[0] ?? 0;
     const ranges = this.frames.database.segmentRanges;
@@ -247,38 +247,6 @@ export class Synthesizer {
     this.segmentStop = ranges[segment * 3 + 1];
     this.frame = this.result.frame >= 0 ? this.result.frame : ranges[segment * 3];
     this.selections++;
-  }
-
-  /**
-   * Re-ranks the `found` candidates by rotation distance (over its mean) plus TRAJECTORY_WEIGHT ×
-   * the normalised squared distance of their trajectory features from the query's, and keeps the
-   * best config.k in this.candidates (insertion sort: at most MAX_K). Returns how many are kept.
-   */
-  private rankByTrajectory(found: number): number {
-    let mean = 0;
-    for (let i = 0; i < found; i++) mean += this.distances[i];
-    mean = found > 0 ? mean / found : 1;
-    for (let i = 0; i < found; i++) {
-      const s = this.candidates[i];
-      let feature = 0;
-      for (let f = 0; f < FEATURE_COUNT; f++) feature += ((this.segmentFeatures[s * FEATURE_COUNT + f] - this.queryFeatures[f]) / this.featureSpread[f]) ** 2;
-      this.costs[i] = (mean > 0 ? this.distances[i] / mean : 0) + TRAJECTORY_WEIGHT * feature;
-    }
-    for (let i = 1; i < found; i++) {
-      const cost = this.costs[i];
-      const segment = this.candidates[i];
-      const distance = this.distances[i];
-      let j = i - 1;
-      for (; j >= 0 && this.costs[j] > cost; j--) {
-        this.costs[j + 1] = this.costs[j];
-        this.candidates[j + 1] = this.candidates[j];
-        this.distances[j + 1] = this.distances[j];
-      }
-      this.costs[j + 1] = cost;
-      this.candidates[j + 1] = segment;
-      this.distances[j + 1] = distance;
-    }
-    return Math.min(found, this.config.k);
   }
 
   /** Per-bone targets (sensor or segment), inertialized at switches, into rotations/world. */

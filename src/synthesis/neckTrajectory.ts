@@ -158,5 +158,49 @@ export class NeckTrajectory {
   }
 }
 
+/**
+ * Re-ranks the first `found` candidates (segments [found], their rotation distances [found]) by
+ * rotation distance over its mean + `weight` × the squared distance of their trajectory features
+ * from `query`, each over its spread; keeps the best `keep` at the front of both arrays
+ * (insertion sort: `found` is at most a few dozen) and returns how many are kept. `costs` is
+ * scratch of at least `found`. Allocates nothing.
+ */
+export function rankByTrajectory(
+  candidates: Int32Array,
+  distances: Float64Array,
+  costs: Float64Array,
+  found: number,
+  keep: number,
+  segmentFeatures: Float32Array,
+  spread: Float32Array,
+  query: Float32Array,
+  weight: number,
+): number {
+  let mean = 0;
+  for (let i = 0; i < found; i++) mean += distances[i];
+  mean = found > 0 ? mean / found : 1;
+  for (let i = 0; i < found; i++) {
+    const s = candidates[i];
+    let feature = 0;
+    for (let f = 0; f < FEATURE_COUNT; f++) feature += ((segmentFeatures[s * FEATURE_COUNT + f] - query[f]) / spread[f]) ** 2;
+    costs[i] = (mean > 0 ? distances[i] / mean : 0) + weight * feature;
+  }
+  for (let i = 1; i < found; i++) {
+    const cost = costs[i];
+    const segment = candidates[i];
+    const distance = distances[i];
+    let j = i - 1;
+    for (; j >= 0 && costs[j] > cost; j--) {
+      costs[j + 1] = costs[j];
+      candidates[j + 1] = candidates[j];
+      distances[j + 1] = distances[j];
+    }
+    costs[j + 1] = cost;
+    candidates[j + 1] = segment;
+    distances[j + 1] = distance;
+  }
+  return Math.min(found, keep);
+}
+
 /** The sensor joint the trajectory follows. */
 export const TRAJECTORY_JOINT = SENSOR_INDEX.neck;

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { FEATURE_COUNT, NeckTrajectory, restNeckHeight, segmentTrajectoryFeatures, WINDOW_SECONDS } from '../../src/synthesis/neckTrajectory';
+import { FEATURE_COUNT, NeckTrajectory, rankByTrajectory, restNeckHeight, segmentTrajectoryFeatures, WINDOW_SECONDS } from '../../src/synthesis/neckTrajectory';
 import { DatabaseFrames } from '../../src/synthesis/databaseFrames';
 import { smallDatabase } from './synthesisTestKit';
 
@@ -56,5 +56,26 @@ describe('neckTrajectory', () => {
     }
     // Heights are fractions of the standing neck: the small database's clips stand.
     for (let s = 0; s < segments; s++) expect(features[s * FEATURE_COUNT + 2]).toBeGreaterThan(0.8);
+  });
+});
+
+describe('rankByTrajectory', () => {
+  it('must keep the candidates whose trajectory is nearest the query when rotations are alike, and order by rotation when features agree', () => {
+    // Four segments, one feature group differing: forward speed 0, 1, 2, 3 m/s (spread 1).
+    const features = Float32Array.from([0, 0, 1, 1, 0, 1, 2, 0, 1, 3, 0, 1]);
+    const spread = Float32Array.from([1, 1, 1]);
+    const candidates = Int32Array.from([0, 1, 2, 3]);
+    const distances = Float64Array.from([1, 1, 1, 1]);
+    const costs = new Float64Array(4);
+    const kept = rankByTrajectory(candidates, distances, costs, 4, 2, features, spread, Float32Array.from([2.1, 0, 1]), 1);
+    expect(kept).toBe(2);
+    expect([candidates[0], candidates[1]]).toEqual([2, 3]);
+    // The same features everywhere: the rotation distance decides.
+    const same = Float32Array.from([0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1]);
+    const ordered = Int32Array.from([0, 1, 2, 3]);
+    const rotation = Float64Array.from([4, 1, 3, 2]);
+    rankByTrajectory(ordered, rotation, costs, 4, 4, same, spread, Float32Array.from([0, 0, 1]), 1);
+    expect(Array.from(ordered)).toEqual([1, 3, 2, 0]);
+    expect(Array.from(rotation)).toEqual([1, 2, 3, 4]);
   });
 });
