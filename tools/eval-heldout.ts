@@ -3,7 +3,7 @@
  *                         [--profile NAME|all] [--without-truth] [--families]
  * Builds (or reuses) an evaluation database without the held-out clips 29_03, 14_25, 14_31 and
  * 16_15, simulates each of them in every scenario (clean, occlusion, interference,
- * backwards-legs, jumps, swap, mixed, privacy; fixed seeds; up to 25 s each), runs the
+ * backwards-legs, jumps, swap, mixed, privacy, privacy-arm-failures; fixed seeds; up to 25 s each), runs the
  * evaluation on each scenario's recordings and prints a per-scenario table. Everything
  * generated is cached in node_modules/.cache/hoten/.
  *   --option NAME=VALUE  a reliability threshold (src/synthesis/reliability/reliabilityOptions.ts),

@@ -29,7 +29,7 @@ import type { RecordedFrame } from '../recording/recordingTypes';
 /** Clips held out of the evaluation database (never in it; the eval-* fixtures come from them). */
 export const HELD_OUT_CLIPS: readonly string[] = Object.freeze(['29_03', '14_25', '14_31', '16_15']);
 /** Scenarios scored, in report order. */
-export const HELD_OUT_SCENARIOS: readonly string[] = Object.freeze(['clean', 'occlusion', 'interference', 'backwards-legs', 'jumps', 'swap', 'mixed', 'privacy']);
+export const HELD_OUT_SCENARIOS: readonly string[] = Object.freeze(['clean', 'occlusion', 'interference', 'backwards-legs', 'jumps', 'swap', 'mixed', 'privacy', 'privacy-arm-failures']);
 /** Longest window simulated per clip, seconds (shorter clips are used whole). */
 export const HELD_OUT_SECONDS = 25;
 /** Seed base of the reported evaluation (other bases give independent recordings, for tuning). */

@@ -13,7 +13,7 @@ import { choosePersonVariation, type PersonVariation } from './personVariation';
 import { placeClip, type SensorPlacement } from './placement';
 import { planEpisodes } from './planEpisodes';
 import { reorientMovedJoints } from './reorientMovedJoints';
-import type { ScenarioName } from './scenarios';
+import { isPrivacyScenario, type ScenarioName } from './scenarios';
 import { createSensorConfidence, type SensorConfidence } from './sensorConfidence';
 import { createSensorFrameState, type SensorFrameState } from './sensorFrameState';
 import { createSensorNoise, type SensorNoise } from './sensorNoise';
@@ -135,7 +135,7 @@ export class SimulatedPerson {
    * them). Joints the scenario does not send (privacy) are left alone. Modifies `hidden`.
    */
   hideJoints(hidden: Uint8Array, occluders: readonly number[]): void {
-    if (this.setup.scenario === 'privacy') for (let j = 0; j < SENSOR_JOINT_COUNT; j++) hidden[j] &= PRIVACY_KEEP[j];
+    if (isPrivacyScenario(this.setup.scenario)) for (let j = 0; j < SENSOR_JOINT_COUNT; j++) hidden[j] &= PRIVACY_KEEP[j];
     applyBodyOcclusion(hidden, occluders, this.state, this.bodyMemory, this.crowdRng);
   }
 
@@ -151,7 +151,7 @@ export class SimulatedPerson {
     const p = state.positions;
     const q = state.orientations;
     for (let j = 0; j < SENSOR_JOINT_COUNT; j++) {
-      if (setup.scenario === 'privacy' && PRIVACY_KEEP[j] === 0) {
+      if (isPrivacyScenario(setup.scenario) && PRIVACY_KEEP[j] === 0) {
         joints[j] = null;
         continue;
       }

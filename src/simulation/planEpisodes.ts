@@ -30,6 +30,7 @@ interface Timeline {
 }
 
 const TIMELINES: Readonly<Record<Exclude<ScenarioName, 'clean' | 'privacy'>, Timeline>> = {
+  'privacy-arm-failures': { firstSeconds: [0.5, 2], gapSeconds: [2, 6] },
   occlusion: { firstSeconds: [0.3, 1], gapSeconds: [1, 3] },
   'long-occlusion': { firstSeconds: [0.5, 1], gapSeconds: [1, 2] },
   interference: { firstSeconds: [0.3, 1], gapSeconds: [1, 3] },
@@ -41,6 +42,10 @@ const TIMELINES: Readonly<Record<Exclude<ScenarioName, 'clean' | 'privacy'>, Tim
 
 const MIXED_KINDS: readonly FailureKind[] = ['jump', 'occlusion', 'interference', 'backwardsLegs', 'swap'];
 const MIXED_WEIGHTS: readonly number[] = [0.35, 0.2, 0.15, 0.15, 0.15];
+/** privacy-arm-failures: the failures that touch the joints privacy sends (arms and head). */
+const ARM_KINDS: readonly FailureKind[] = ['jump', 'occlusion', 'interference', 'swap'];
+const ARM_WEIGHTS: readonly number[] = [0.35, 0.25, 0.25, 0.15];
+const ARM_LIMBS: readonly Limb[] = Object.freeze(['leftArm', 'rightArm']);
 
 /** Joints a jump may move (the torso, neck, shoulders and hips are steadier in a tracker). */
 export const JUMP_JOINTS: readonly number[] = [
@@ -55,6 +60,9 @@ export const JUMP_JOINTS: readonly number[] = [
   SENSOR_INDEX.rightFoot,
 ];
 const JUMP_WEIGHTS: readonly number[] = [1, 1, 1, 2, 2, 1, 1, 1.5, 1.5];
+/** The jump joints privacy sends (head, elbows, hands), with their weights. */
+const ARM_JUMP_JOINTS: readonly number[] = JUMP_JOINTS.slice(0, 5);
+const ARM_JUMP_WEIGHTS: readonly number[] = JUMP_WEIGHTS.slice(0, 5);
 
 /** How far ahead (seconds) a constrained episode may be moved to find a frame where it is an error. */
 const SEARCH_SECONDS = 2;
@@ -68,21 +76,22 @@ export function planEpisodes(scenario: ScenarioName, rng: Rng, context: PlanCont
   const frames = truth.frames;
   // Per-recording choices, drawn first so that they do not depend on the timeline.
   const occludedLimb: Limb = scenario === 'long-occlusion' ? rng.pick<Limb>(['leftArm', 'rightArm']) : rng.pick(LIMBS);
+  const arms = scenario === 'privacy-arm-failures';
   let nextVariant: 'lost' | 'inferred' = rng.next() < 0.5 ? 'lost' : 'inferred';
 
   const seconds = (range: readonly [number, number]): number => Math.max(1, Math.round(rng.uniform(range[0], range[1]) * fps));
   const episodes: FailureEpisode[] = [];
   let start = Math.round(rng.uniform(timeline.firstSeconds[0], timeline.firstSeconds[1]) * fps);
   while (start < frames - 1) {
-    const kind: FailureKind = scenario === 'mixed' ? rng.pick(MIXED_KINDS, MIXED_WEIGHTS) : KIND_OF[scenario];
+    const kind: FailureKind = arms ? rng.pick(ARM_KINDS, ARM_WEIGHTS) : scenario === 'mixed' ? rng.pick(MIXED_KINDS, MIXED_WEIGHTS) : KIND_OF[scenario];
     let episode: FailureEpisode | null = null;
     switch (kind) {
       case 'occlusion': {
         const long = scenario === 'long-occlusion';
         const length = seconds(long ? [3, 5] : [1, 3]);
-        const variant = long ? 'lost' : scenario === 'mixed' ? (rng.next() < 0.5 ? 'lost' : 'inferred') : nextVariant;
+        const variant = long ? 'lost' : scenario === 'mixed' || arms ? (rng.next() < 0.5 ? 'lost' : 'inferred') : nextVariant;
         nextVariant = nextVariant === 'lost' ? 'inferred' : 'lost';
-        const limb = scenario === 'mixed' ? rng.pick(LIMBS) : occludedLimb;
+        const limb = arms ? rng.pick(ARM_LIMBS) : scenario === 'mixed' ? rng.pick(LIMBS) : occludedLimb;
         const speed = rng.uniform(60, 150);
         const direction = randomDirection(rng);
         episode = { kind, start, frames: length, limb, variant, driftMmPerSecond: [direction[0] * speed, direction[1] * speed, direction[2] * speed] };
@@ -105,7 +114,7 @@ export function planEpisodes(scenario: ScenarioName, rng: Rng, context: PlanCont
       }
       case 'jump': {
         const length = rng.int(2, 6);
-        const joint = rng.pick(JUMP_JOINTS, JUMP_WEIGHTS);
+        const joint = arms ? rng.pick(ARM_JUMP_JOINTS, ARM_JUMP_WEIGHTS) : rng.pick(JUMP_JOINTS, JUMP_WEIGHTS);
         const size = rng.uniform(200, 400);
         const direction = randomDirection(rng);
         episode = { kind, start, frames: length, joint, offsetMm: [direction[0] * size, direction[1] * size, direction[2] * size] };
@@ -113,7 +122,7 @@ export function planEpisodes(scenario: ScenarioName, rng: Rng, context: PlanCont
       }
       case 'swap': {
         const length = seconds([0.3, 1]);
-        const pair = rng.next() < 0.6 ? 'arms' : 'legs';
+        const pair = arms || rng.next() < 0.6 ? 'arms' : 'legs';
         const found = findStart(start, length, frames, fps, (f) => endsApart(truth, f, pair));
         if (found !== null) episode = { kind, start: found, frames: length, pair };
         break;
@@ -131,7 +140,7 @@ export function planEpisodes(scenario: ScenarioName, rng: Rng, context: PlanCont
   return episodes;
 }
 
-const KIND_OF: Readonly<Record<Exclude<ScenarioName, 'clean' | 'privacy' | 'mixed'>, FailureKind>> = {
+const KIND_OF: Readonly<Record<Exclude<ScenarioName, 'clean' | 'privacy' | 'mixed' | 'privacy-arm-failures'>, FailureKind>> = {
   occlusion: 'occlusion',
   'long-occlusion': 'occlusion',
   interference: 'interference',

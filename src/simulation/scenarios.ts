@@ -12,6 +12,7 @@ export const SCENARIO_NAMES = [
   'swap',
   'mixed',
   'privacy',
+  'privacy-arm-failures',
 ] as const;
 
 export type ScenarioName = (typeof SCENARIO_NAMES)[number];
@@ -27,7 +28,13 @@ export const SCENARIO_DESCRIPTIONS: Readonly<Record<ScenarioName, string>> = Obj
   swap: 'left/right arms or legs swapped for 0.3–1 s',
   mixed: 'all failures interleaved, about 15% of frames corrupted',
   privacy: 'noise only; hips, torso, knees and feet not sent (null)',
+  'privacy-arm-failures': 'privacy, with the failures of the arms and head interleaved (occlusion, interference, jumps, swap of the arms), about 10% of frames',
 });
+
+/** The scenarios that send only the joints privacy lets through (hips, torso, knees and feet null). */
+export function isPrivacyScenario(scenario: ScenarioName): boolean {
+  return scenario === 'privacy' || scenario === 'privacy-arm-failures';
+}
 
 /** Type guard for scenario names given as text (CLI). */
 export function isScenarioName(name: string): name is ScenarioName {

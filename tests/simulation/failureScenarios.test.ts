@@ -223,4 +223,23 @@ describe('failure scenarios', () => {
       expect(corruptOf(frame)).toEqual([]);
     }
   });
+
+  it('must send only the privacy joints and corrupt only them, in every arm failure kind, in privacy-arm-failures', () => {
+    const recording = simulate('privacy-arm-failures', 41, { rate: 3 });
+    let corruptFrames = 0;
+    const corruptedJoints = new Set<number>();
+    for (const frame of recording.frames) {
+      const joints = frame.users[0].joints;
+      expect(joints.map((joint) => joint === null)).toEqual(privacyNulls);
+      const corrupt = corruptOf(frame);
+      for (const j of corrupt) {
+        expect(PRIVACY_KEEP[j]).toBe(1);
+        corruptedJoints.add(j);
+      }
+      if (corrupt.length > 0) corruptFrames++;
+    }
+    // Both arms, elbows and hands, are hit over the recording.
+    for (const j of [SENSOR_INDEX.leftElbow, SENSOR_INDEX.rightElbow, SENSOR_INDEX.leftHand, SENSOR_INDEX.rightHand]) expect(corruptedJoints.has(j)).toBe(true);
+    expect(corruptFrames / recording.frames.length).toBeGreaterThan(0.05);
+  });
 });
