@@ -1,6 +1,6 @@
 import { BONE_COUNT } from '../skeleton/canonicalSkeleton';
 import { forwardKinematics, sensorJointPositions } from '../skeleton/forwardKinematics';
-import { PRIVACY_KEEP, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
+import { PRIVACY_KEEP, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../skeleton/sensorJoints';
 import { canonicalToSensorPosition } from '../skeleton/sensorSpace';
 import type { SegmentDatabase } from '../database/SegmentDatabase';
 import { DEFAULT_SYNTHESIS_CONFIG, MAX_DT, type SynthesisConfig } from './synthesisConfig';
@@ -74,6 +74,15 @@ export const SELECTION_SMOOTHING: Readonly<JointSmoothingSettings> = Object.free
  * scaled by (REFERENCE_JITTER / estimated input jitter)^exponent, within [min, max].
  */
 export const NOISE_RESPONSE = Object.freeze({ exponent: 2, min: 0.2, max: 2 });
+
+/**
+ * Factor on the output smoothing's cutoffs while no hips and no torso are reliable (privacy mode,
+ * a webcam that sees no legs): the whole body then hangs from the sensed neck and shoulders, and
+ * their noise shakes everything below them. Chosen on seed base 2000 (privacy, every profile):
+ * 1 → 0.5 took the jitter from 1.56–1.63 to 1.29–1.35 × the truth's and the lower body 1–6 mm
+ * nearer, for 3 mm more on the eight sent joints; 0.3 reached 1.15–1.19 × but cost 8–10 mm there.
+ */
+export const HUNG_BODY_CUTOFF_FACTOR = 0.5;
 
 /** Frame interval assumed for the first frame and after a gap, seconds (NiTE2 runs at 30 fps). */
 const DEFAULT_DT = 1 / 30;
@@ -171,7 +180,8 @@ export class SynthesisPipeline {
     // The reliable joints, smoothed, drive the pose; a joint that was not reliable restarts its filters.
     this.noise.update(frame.positions, this.reliable, dt);
     const response = Math.pow(REFERENCE_JITTER / Math.max(this.noise.jitter, 1), NOISE_RESPONSE.exponent);
-    this.smoothing.setCutoffScale(Math.min(NOISE_RESPONSE.max, Math.max(NOISE_RESPONSE.min, response)));
+    const hung = this.reliable[SENSOR_INDEX.torso] !== 1 && this.reliable[SENSOR_INDEX.leftHip] !== 1 && this.reliable[SENSOR_INDEX.rightHip] !== 1;
+    this.smoothing.setCutoffScale(Math.min(NOISE_RESPONSE.max, Math.max(NOISE_RESPONSE.min, response)) * (hung ? HUNG_BODY_CUTOFF_FACTOR : 1));
     smoothInto(this.smoothed, frame, this.reliable, this.smoothing, dt);
     smoothInto(this.selectionFrame, frame, this.reliable, this.selectionSmoothing, dt);
     toCanonical(this.smoothed, this.reliable, this.reliableObservation);

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { BONE_COUNT, BONE_INDEX } from '../../src/skeleton/canonicalSkeleton';
-import { PRIVACY_KEEP, SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
+import { PRIVACY_KEEP, SENSOR_INDEX, SENSOR_JOINT_COUNT } from '../../src/skeleton/sensorJoints';
 import { SOURCE_SENSOR } from '../../src/synthesis/boneSource';
 import { HoldFiller } from '../../src/synthesis/holdFiller';
 import { Synthesizer } from '../../src/synthesis/Synthesizer';
@@ -78,5 +78,33 @@ describe('SynthesisPipeline', () => {
     const b = feed(new SynthesisPipeline(database), frame, 20);
     expect(b.predictedPositions).toEqual(first.positions);
     expect(b.rotations).toEqual(first.rotations);
+  });
+});
+
+describe('SynthesisPipeline smoothing', () => {
+  const database = smallDatabase();
+
+  /** Third-difference jitter (mm per frame³, summed) of a predicted joint over 150 frames of a still pose with seeded noise. */
+  function handJitter(privacy: boolean): number {
+    const pose = smallClips()[0].rotations.slice(0, BONE_COUNT * 4);
+    const clean = sensorFrameOfPose(pose, [0, 1, -2.5]);
+    const frame = sensorFrameOfPose(pose, [0, 1, -2.5]);
+    const pipeline = new SynthesisPipeline(database, { privacy });
+    let seed = 3;
+    const uniform = () => (seed = (seed * 16807) % 2147483647) / 2147483647 - 0.5;
+    const hand = SENSOR_INDEX.rightHand * 3;
+    const xs: number[] = [];
+    for (let f = 0; f < 150; f++) {
+      for (let i = 0; i < frame.positions.length; i++) frame.positions[i] = clean.positions[i] + 12 * uniform();
+      const output = pipeline.processFrame(frame, (f * 1000) / 30);
+      xs.push(output.predictedPositions[hand]);
+    }
+    let sum = 0;
+    for (let f = 60; f < xs.length; f++) sum += Math.abs(xs[f] - 3 * xs[f - 1] + 3 * xs[f - 2] - xs[f - 3]);
+    return sum;
+  }
+
+  it('must smooth the sent joints more when the whole body hangs from them (privacy mode)', () => {
+    expect(handJitter(true)).toBeLessThan(0.8 * handJitter(false));
   });
 });
