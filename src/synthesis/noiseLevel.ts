@@ -11,10 +11,12 @@ import { medianInPlace } from '../math/statistics';
  * jitter within 1.4 × the truth's on the quieter draws let 1.9 × through on the noisier ones,
  * and one heavy enough for those lagged the quiet ones for nothing.
  *
- * The median leaves out a joint that jumps (a failure the cues have not caught yet: with the mean,
- * the jumps of the failure scenarios made the smoothing lag a frame more), and a frame's sample
- * more than OUTLIER_FACTOR × the estimate counts as OUTLIER_FACTOR × the estimate. Until WARM_UP_FRAMES frames have a sample the
- * estimate is REFERENCE_JITTER. Preallocated; update() allocates nothing.
+ * The median leaves out a joint that jumps (a failure the cues have not caught yet: with the
+ * mean, the jumps of the failure scenarios made the smoothing lag a frame more), and a frame's
+ * sample more than OUTLIER_FACTOR × the estimate counts as OUTLIER_FACTOR × the estimate. Until
+ * WARM_UP_FRAMES frames have a sample the estimate is REFERENCE_JITTER. A camera source's frames
+ * 0.5–1 s apart give a small estimate (real motion over long steps): the cutoffs then sit at
+ * NOISE_RESPONSE.max. Preallocated; update() allocates nothing.
  */
 export const REFERENCE_JITTER = 560;
 export const EMA_SECONDS = 2;
