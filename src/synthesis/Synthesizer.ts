@@ -236,7 +236,7 @@ export class Synthesizer {
     }
     // Without sensed hips (privacy mode) the rotations say little about the legs: more candidates
     // are drawn and ranked by what the neck does over time as well (neckTrajectory.ts).
-    const useTrajectory = TRAJECTORY_WEIGHT > 0 && !sensed[BONE_INDEX.hips] && this.neckTrajectory.features(this.queryFeatures);
+    const useTrajectory = !sensed[BONE_INDEX.hips] && this.neckTrajectory.features(this.queryFeatures);
     const k = useTrajectory ? Math.min(MAX_K, this.config.k * TRAJECTORY_CANDIDATES) : this.config.k;
     let found = this.search.nearest(this.query, this.mask, this.knnWeights, k, this.candidates, this.distances);
     if (useTrajectory) found = rankByTrajectory(this.candidates, this.distances, this.costs, found, this.config.k, this.segmentFeatures, this.featureSpread, this.queryFeatures, TRAJECTORY_WEIGHT);

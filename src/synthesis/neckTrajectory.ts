@@ -1,7 +1,9 @@
-import { BONE_COUNT, BONE_INDEX, REST_OFFSETS, REST_ROOT_POSITION } from '../skeleton/canonicalSkeleton';
+import { BONE_COUNT, BONE_INDEX, REST_OFFSETS } from '../skeleton/canonicalSkeleton';
+import { REST_JOINT_POSITIONS } from '../skeleton/restPose';
 import { forwardKinematics } from '../skeleton/forwardKinematics';
 import { SENSOR_INDEX } from '../skeleton/sensorJoints';
 import { headingOf } from '../math/heading';
+import type { SegmentDatabase } from '../database/SegmentDatabase';
 import type { DatabaseFrames } from './databaseFrames';
 
 /**
@@ -26,16 +28,32 @@ const NECK = BONE_INDEX.neck;
 
 /** Height of the neck joint over the floor in the rest pose, canonical metres. */
 export function restNeckHeight(): number {
-  const positions = new Float32Array(BONE_COUNT * 3);
-  const world = new Float32Array(BONE_COUNT * 4);
-  const rotations = new Float32Array(BONE_COUNT * 4);
-  for (let b = 0; b < BONE_COUNT; b++) rotations[b * 4 + 3] = 1;
-  forwardKinematics(rotations, REST_ROOT_POSITION, REST_OFFSETS, positions, world);
-  return positions[NECK * 3 + 1];
+  return REST_JOINT_POSITIONS[NECK * 3 + 1];
 }
 
-/** Trajectory features of every segment [S×F] and their spread [F] (standard deviation, at least 1e-3). Allocates (load time). */
-export function segmentTrajectoryFeatures(frames: DatabaseFrames): { features: Float32Array; spread: Float32Array } {
+/** The segments' trajectory features and their spread (segmentTrajectoryFeatures). */
+export interface TrajectoryFeatures {
+  readonly features: Float32Array;
+  readonly spread: Float32Array;
+}
+
+const cache = new WeakMap<SegmentDatabase, TrajectoryFeatures>();
+
+/**
+ * Trajectory features of every segment [S×F] and their spread [F] (standard deviation, at least
+ * 1e-3), computed once per database (forward kinematics of every frame: 50–80 ms for the shipped
+ * one) and shared by every pipeline on it (one per tracked person). Read only.
+ */
+export function segmentTrajectoryFeatures(frames: DatabaseFrames): TrajectoryFeatures {
+  let features = cache.get(frames.database);
+  if (!features) {
+    features = computeTrajectoryFeatures(frames);
+    cache.set(frames.database, features);
+  }
+  return features;
+}
+
+function computeTrajectoryFeatures(frames: DatabaseFrames): TrajectoryFeatures {
   const database = frames.database;
   const count = database.frames;
   const local = new Float32Array(BONE_COUNT * 4);
