@@ -16,6 +16,7 @@ const offset = new Vector3();
  * @param offsets [B×3] bone offsets (REST_OFFSETS, or a person's own proportions).
  * @param outPositions [B×3] world joint positions, written.
  * @param outRotations [B×4] world rotations, written.
+ * @param bones how many bones to place, in index order (parents come first): the first `bones` only are written.
  */
 export function forwardKinematics(
   localRotations: ArrayLike<number>,
@@ -24,8 +25,9 @@ export function forwardKinematics(
   outPositions: Float32Array | Float64Array,
   outRotations: Float32Array | Float64Array,
   localOffset = 0,
+  bones: number = BONE_COUNT,
 ): void {
-  for (let bone = 0; bone < BONE_COUNT; bone++) {
+  for (let bone = 0; bone < bones; bone++) {
     const parent = BONE_PARENT[bone];
     const r = localOffset + bone * 4;
     localRotation.set(localRotations[r], localRotations[r + 1], localRotations[r + 2], localRotations[r + 3]);

@@ -13,7 +13,7 @@ import type { CanonicalObservation } from './toCanonical';
 import { DatabaseFrames } from './databaseFrames';
 import { SegmentSearch } from './segmentSearch';
 import { ConnectionSearch, type Connection } from './connectionSearch';
-import { FEATURE_COUNT, NeckTrajectory, rankByTrajectory, restNeckHeight, segmentTrajectoryFeatures, TRAJECTORY_JOINT } from './neckTrajectory';
+import { FEATURE_COUNT, NeckTrajectory, rankByTrajectory, restNeckHeight, segmentTrajectoryFeatures, TRAJECTORY_JOINT, type TrajectoryFeatures } from './neckTrajectory';
 import { FILLED_LOW_PASS_BONE, FILLED_LOW_PASS_HZ, lowPassRotation } from './filledLowPass';
 import { applyOffset, decayOffset, inertializeSwitch } from './inertialization';
 import { HeadingFilter } from './headingFilter';
@@ -118,9 +118,12 @@ export class Synthesizer {
   private readonly offsetVelocities = new Float32Array(BONE_COUNT * 3);
   /** Where the head bone must start for the head site to land on the sensed head, metres. */
   private readonly headTarget = new Float32Array(3);
-  /** [S×F] and [F]: the segments' trajectory features and their spread (neckTrajectory.ts). */
-  private readonly segmentFeatures: Float32Array;
-  private readonly featureSpread: Float32Array;
+  /**
+   * The segments' trajectory features (neckTrajectory.ts), fetched at the first choice that uses
+   * them: they cost 15–20 ms for the shipped database (0.3–0.5 s for a million frames), which the
+   * load of a pipeline that never loses the hips should not pay.
+   */
+  private trajectory: TrajectoryFeatures | null = null;
   private readonly neckTrajectory = new NeckTrajectory();
   private readonly queryFeatures = new Float32Array(FEATURE_COUNT);
   private readonly costs = new Float64Array(MAX_K);
@@ -134,9 +137,6 @@ export class Synthesizer {
     this.rootAnchor = new RootAnchor(this.frames);
     this.rootPosition = this.rootAnchor.position;
     this.headingFilter = new HeadingFilter(this.frames);
-    const trajectory = segmentTrajectoryFeatures(this.frames);
-    this.segmentFeatures = trajectory.features;
-    this.featureSpread = trajectory.spread;
     this.config = { ...DEFAULT_SYNTHESIS_CONFIG };
     this.configure(config);
     this.reset();
@@ -239,7 +239,10 @@ export class Synthesizer {
     const useTrajectory = !sensed[BONE_INDEX.hips] && this.neckTrajectory.features(this.queryFeatures);
     const k = useTrajectory ? Math.min(MAX_K, this.config.k * TRAJECTORY_CANDIDATES) : this.config.k;
     let found = this.search.nearest(this.query, this.mask, this.knnWeights, k, this.candidates, this.distances);
-    if (useTrajectory) found = rankByTrajectory(this.candidates, this.distances, this.costs, found, this.config.k, this.segmentFeatures, this.featureSpread, this.queryFeatures, TRAJECTORY_WEIGHT);
+    if (useTrajectory) {
+      this.trajectory ??= segmentTrajectoryFeatures(this.frames);
+      found = rankByTrajectory(this.candidates, this.distances, this.costs, found, this.config.k, this.trajectory.features, this.trajectory.spread, this.queryFeatures, TRAJECTORY_WEIGHT);
+    }
     this.connection.best(this.candidates, found, this.history, this.historyCount, this.connectionWeights, this.result);
     const segment = this.result.segment >= 0 ? this.result.segment : this.candidates[0] ?? 0;
     const ranges = this.frames.database.segmentRanges;

@@ -62,10 +62,12 @@ function computeTrajectoryFeatures(frames: DatabaseFrames): TrajectoryFeatures {
   const root = new Float32Array(3);
   const neck = new Float32Array(count * 3);
   const heading = new Float32Array(count);
+  // The neck depends on hips…upperChest only (bones are in parents-first order): only those are
+  // decoded and placed, a quarter of the whole skeleton's work.
   for (let f = 0; f < count; f++) {
-    frames.local(f, local);
+    for (let b = 0; b <= NECK; b++) frames.boneLocal(f, b, local, b * 4);
     frames.root(f, root);
-    forwardKinematics(local, root, REST_OFFSETS, positions, world);
+    forwardKinematics(local, root, REST_OFFSETS, positions, world, 0, NECK + 1);
     for (let c = 0; c < 3; c++) neck[f * 3 + c] = positions[NECK * 3 + c];
     heading[f] = headingOf(world, 0);
   }
